@@ -1,0 +1,41 @@
+"""``proassist validate-conformant``: check a plan on every state of the belief."""
+
+from __future__ import annotations
+
+import sys
+
+import click
+
+from ..pddl.errors import InputError
+from ..pddl.loader import load_conformant
+from ..validate.conformant import read_plan
+from ..validate.conformant import validate_conformant as check_conformant_plan
+from . import exits
+from .guard import guarded
+
+
+@click.command("validate-conformant")
+@click.argument("domain", type=click.Path(dir_okay=False))
+@click.argument("problem", type=click.Path(dir_okay=False))
+@click.argument("planfile", type=click.Path(dir_okay=False))
+@click.option("--max-belief", type=int, default=1_000_000, show_default=True)
+@guarded
+def validate_conformant(domain, problem, planfile, max_belief):
+    """Validate PLANFILE as a conformant plan for DOMAIN PROBLEM.
+
+    PLANFILE: one action a line, '(act a b)' or 'act a b', 'N:' prefixes and
+    ';' comments allowed. Exit codes: 0 valid, 1 invalid, 2 bad input.
+    """
+    model = load_conformant(domain, problem)
+    try:
+        with open(planfile) as fh:
+            plan = read_plan(fh.read())
+    except OSError as exc:
+        raise InputError(f"{planfile}: cannot read plan: {exc.strerror}") from None
+    verdict = check_conformant_plan(model.domain, model.problem, plan, max_belief)
+    if verdict.valid:
+        click.echo(f"valid: {len(plan)} steps, cost {verdict.cost:g}, checked on {verdict.states} states")
+        sys.exit(exits.OK)
+    click.echo(f"invalid: {verdict.message}")
+    sys.exit(exits.UNSOLVABLE)
+

@@ -1,0 +1,250 @@
+"""Lifted formulas and effects + a binding -> ground conditions over fluent indices.
+
+Atoms of static predicates are decided here (they are the same in every state);
+atoms that relaxed reachability never makes true are false. What is left becomes
+a condition in DNF (see task.py) or a list of conditional effects.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+from ..pddl import ast
+from ..pddl.errors import PDDLError
+from .task import CondEffect
+
+DNF_CAP = 4096
+
+
+class GroundingContext:
+    """What instantiation needs to know about the problem."""
+
+    def __init__(self, vocab, static: dict, index: dict, fvalues: dict):
+        self.vocab = vocab
+        self.static = static  # pred -> set of arg tuples (true atoms of static predicates)
+        self.index = index  # (pred, args) -> fluent index
+        self.fvalues = fvalues  # (fname, args) -> number
+        self._objects_cache = {}
+
+    def objects_of(self, types: tuple) -> list:
+        objs = self._objects_cache.get(types)
+        if objs is None:
+            objs = self._objects_cache[types] = self.vocab.objects_of(types)
+        return objs
+
+    def bindings(self, params: tuple, binding: dict):
+        """Every extension of ``binding`` to ``params`` (typed objects)."""
+        names = [p.name for p in params]
+        for combo in itertools.product(*(self.objects_of(p.types) for p in params)):
+            b = dict(binding)
+            b.update(zip(names, combo))
+            yield b
+
+
+# ------------------------------------------------------------ ground formulas
+# A ground formula is True, False, ("lit", index, positive), ("and", parts) or ("or", parts).
+
+
+def ground_formula(f, binding: dict, ctx: GroundingContext, positive: bool = True):
+    """Instantiate ``f`` (negated when not ``positive``), folding constants."""
+    if isinstance(f, ast.Atom):
+        key = (f.pred, tuple(binding.get(a, a) for a in f.args))
+        truth = None
+        if f.pred in ctx.static:
+            truth = key[1] in ctx.static[f.pred]
+        else:
+            idx = ctx.index.get(key)
+            if idx is None:
+                truth = False  # never reachable: false in every state
+            else:
+                return ("lit", idx, positive)
+        return truth if positive else not truth
+    if isinstance(f, ast.Eq):
+        same = binding.get(f.left, f.left) == binding.get(f.right, f.right)
+        return same if positive else not same
+    if isinstance(f, ast.Not):
+        return ground_formula(f.arg, binding, ctx, not positive)
+    if isinstance(f, (ast.And, ast.Or)):
+        conj = isinstance(f, ast.And) == positive
+        return _combine(conj, (ground_formula(p, binding, ctx, positive) for p in f.parts))
+    if isinstance(f, (ast.Exists, ast.Forall)):
+        conj = isinstance(f, ast.Forall) == positive
+        return _combine(conj, (ground_formula(f.body, b, ctx, positive) for b in ctx.bindings(f.params, binding)))
+    raise TypeError(f"not a formula: {f!r}")
+
+
+def _combine(conj: bool, parts):
+    out = []
+    for p in parts:
+        if p is True:
+            if not conj:
+                return True
+        elif p is False:
+            if conj:
+                return False
+        else:
+            out.append(p)
+    if not out:
+        return conj
+    if len(out) == 1:
+        return out[0]
+    return ("and" if conj else "or", tuple(out))
+
+
+def to_dnf(g, where=None) -> tuple:
+    """A ground formula as a tuple of (pos, neg) mask pairs (no contradictory terms)."""
+    terms = _dnf(g, where)
+    terms = sorted(set(terms), key=lambda t: (bin(t[0] | t[1]).count("1"), t))
+    kept = []
+    for pos, neg in terms:  # absorption: drop terms implied by a smaller one
+        if not any((p & pos) == p and (n & neg) == n for p, n in kept):
+            kept.append((pos, neg))
+    return tuple(kept)
+
+
+def _dnf(g, where) -> list:
+    if g is True:
+        return [(0, 0)]
+    if g is False:
+        return []
+    kind = g[0]
+    if kind == "lit":
+        bit = 1 << g[1]
+        return [(bit, 0)] if g[2] else [(0, bit)]
+    if kind == "or":
+        out = []
+        for p in g[1]:
+            out.extend(_dnf(p, where))
+        return out
+    acc = [(0, 0)]
+    for p in g[1]:
+        nxt = []
+        for pos2, neg2 in _dnf(p, where):
+            for pos1, neg1 in acc:
+                pos, neg = pos1 | pos2, neg1 | neg2
+                if not pos & neg:
+                    nxt.append((pos, neg))
+        acc = list(set(nxt))
+        if len(acc) > DNF_CAP:
+            file, line, col = where or ("<grounding>", 0, 0)
+            raise PDDLError(f"condition too complex: its DNF exceeds {DNF_CAP} terms", file, line, col)
+        if not acc:
+            return []
+    return acc
+
+
+def dnf_of(f, binding: dict, ctx: GroundingContext) -> tuple:
+    return to_dnf(ground_formula(f, binding, ctx), getattr(f, "loc", None))
+
+
+def conjoin(a: tuple, b: tuple) -> tuple:
+    out = []
+    for p1, n1 in a:
+        for p2, n2 in b:
+            if not (p1 | p2) & (n1 | n2):
+                out.append((p1 | p2, n1 | n2))
+    return tuple(dict.fromkeys(out))
+
+
+# ------------------------------------------------------------ ground effects
+def ground_effects(eff, binding: dict, ctx: GroundingContext, action: ast.Action) -> tuple:
+    """Deterministic effect -> (tuple of CondEffect, cost)."""
+    groups: dict = {}
+    cost = [0.0]
+    _collect(eff, binding, ctx, ((0, 0),), groups, cost, action, top=True)
+    effects = tuple(
+        CondEffect(pos, neg, add, dele) for (pos, neg), (add, dele) in sorted(groups.items()) if add or dele
+    )
+    return effects, cost[0]
+
+
+def _collect(eff, binding, ctx, cond, groups, cost, action, top):
+    if isinstance(eff, ast.EAnd):
+        for e in eff.parts:
+            _collect(e, binding, ctx, cond, groups, cost, action, top)
+    elif isinstance(eff, (ast.Add, ast.Del)):
+        key = (eff.atom.pred, tuple(binding.get(a, a) for a in eff.atom.args))
+        idx = ctx.index.get(key)
+        if idx is None:
+            return  # deleting an atom that is never true / adding under an impossible condition
+        for term in cond:
+            slot = groups.setdefault(term, [0, 0])
+            slot[0 if isinstance(eff, ast.Add) else 1] |= 1 << idx
+    elif isinstance(eff, ast.When):
+        c = conjoin(cond, dnf_of(eff.cond, binding, ctx))
+        if c:
+            _collect(eff.effect, binding, ctx, c, groups, cost, action, False)
+    elif isinstance(eff, ast.EForall):
+        for b in ctx.bindings(eff.params, binding):
+            _collect(eff.effect, b, ctx, cond, groups, cost, action, top)
+    elif isinstance(eff, ast.Increase):
+        if not top:
+            raise PDDLError(
+                f"action '{action.name}': cost increases must not be conditional", *action.loc
+            )
+        cost[0] += cost_value(eff.amount, binding, ctx, action)
+    else:
+        raise PDDLError(f"action '{action.name}': unexpected effect {type(eff).__name__}", *action.loc)
+
+
+def cost_value(amount, binding, ctx, action) -> float:
+    if isinstance(amount, ast.FTerm):
+        key = (amount.name, tuple(binding.get(a, a) for a in amount.args))
+        if key not in ctx.fvalues:
+            raise PDDLError(
+                f"action '{action.name}' costs ({' '.join((key[0],) + key[1])}), which :init does not define",
+                *amount.loc,
+            )
+        return float(ctx.fvalues[key])
+    return float(amount)
+
+
+# ------------------------------------------- nondeterministic (belief) effects
+# Trees of: ("set", add, delete), ("and", parts), ("when", dnf, part),
+# ("oneof", parts), ("unknown", bit). Evaluated per state by belief.update.
+
+
+def ground_nondet(eff, binding: dict, ctx: GroundingContext):
+    if isinstance(eff, ast.EAnd):
+        parts = [ground_nondet(e, binding, ctx) for e in eff.parts]
+        return _nd_and(parts)
+    if isinstance(eff, (ast.Add, ast.Del)):
+        key = (eff.atom.pred, tuple(binding.get(a, a) for a in eff.atom.args))
+        idx = ctx.index.get(key)
+        if idx is None:
+            return ("set", 0, 0)
+        return ("set", 1 << idx, 0) if isinstance(eff, ast.Add) else ("set", 0, 1 << idx)
+    if isinstance(eff, ast.Unknown):
+        key = (eff.atom.pred, tuple(binding.get(a, a) for a in eff.atom.args))
+        idx = ctx.index.get(key)
+        return ("set", 0, 0) if idx is None else ("unknown", 1 << idx)
+    if isinstance(eff, ast.OneOf):
+        return ("oneof", tuple(ground_nondet(e, binding, ctx) for e in eff.parts))
+    if isinstance(eff, ast.When):
+        dnf = dnf_of(eff.cond, binding, ctx)
+        if not dnf:
+            return ("set", 0, 0)
+        return ("when", dnf, ground_nondet(eff.effect, binding, ctx))
+    if isinstance(eff, ast.EForall):
+        return _nd_and([ground_nondet(eff.effect, b, ctx) for b in ctx.bindings(eff.params, binding)])
+    if isinstance(eff, ast.Increase):
+        return ("set", 0, 0)  # costs of R's actions do not enter H's belief
+    raise TypeError(f"not an effect: {eff!r}")
+
+
+def _nd_and(parts):
+    add = dele = 0
+    rest = []
+    for p in parts:
+        if p[0] == "set":
+            add |= p[1]
+            dele |= p[2]
+        elif p[0] == "and":
+            rest.extend(p[1])
+        else:
+            rest.append(p)
+    if not rest:
+        return ("set", add, dele)
+    if add or dele:
+        rest.insert(0, ("set", add, dele))
+    return rest[0] if len(rest) == 1 else ("and", tuple(rest))

@@ -1,0 +1,92 @@
+"""The ground task: fluents numbered, states as bitsets (Python ints).
+
+A state is an int whose bit i is fluent i. A condition in disjunctive normal
+form is a tuple of ``(pos, neg)`` mask pairs: it holds in s when some pair has
+``s & pos == pos`` and ``s & neg == 0``. ``TRUE_DNF`` is the empty conjunction.
+Conditional effects read the state before the action; deletes apply before adds.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+TRUE_DNF = ((0, 0),)
+FALSE_DNF = ()
+
+
+def holds(dnf: tuple, s: int) -> bool:
+    for pos, neg in dnf:
+        if s & pos == pos and not s & neg:
+            return True
+    return False
+
+
+@dataclass(frozen=True, slots=True)
+class CondEffect:
+    cond_pos: int
+    cond_neg: int
+    add: int
+    delete: int
+
+
+@dataclass(slots=True)
+class GroundAction:
+    name: str  # "(load-truck p1 t1 s0)"
+    pre: tuple  # DNF
+    effects: tuple  # of CondEffect
+    cost: float = 1.0
+
+    def applicable(self, s: int) -> bool:
+        return holds(self.pre, s)
+
+    def apply(self, s: int) -> int:
+        """Γ(s, a) for a state where the action is applicable."""
+        add = dele = 0
+        for e in self.effects:
+            if s & e.cond_pos == e.cond_pos and not s & e.cond_neg:
+                add |= e.add
+                dele |= e.delete
+        return (s & ~dele) | add
+
+
+@dataclass
+class Task:
+    """One agent's actions over the shared fluents, and a goal.
+
+    ``static_facts`` are the atoms that are true in every state and never change;
+    grounding compiles them away, writers put them back.
+    """
+
+    fluents: list  # index -> atom text "(at p1 s0)"
+    atoms: list  # index -> (pred, args)
+    actions: list  # of GroundAction
+    goal: tuple  # DNF
+    static_facts: tuple = ()  # atoms (pred, args)
+    has_costs: bool = False
+    index: dict = field(default_factory=dict)  # (pred, args) -> fluent index
+
+    def __post_init__(self):
+        if not self.index:
+            self.index = {a: i for i, a in enumerate(self.atoms)}
+
+    def action_named(self, name: str) -> GroundAction | None:
+        if not hasattr(self, "_by_name"):
+            self._by_name = {a.name: a for a in self.actions}
+        return self._by_name.get(name)
+
+    def true_atoms(self, s: int) -> list:
+        return [self.fluents[i] for i in iter_bits(s)]
+
+
+def iter_bits(mask: int):
+    while mask:
+        low = mask & -mask
+        yield low.bit_length() - 1
+        mask ^= low
+
+
+def mask_of(indices) -> int:
+    m = 0
+    for i in indices:
+        m |= 1 << i
+    return m

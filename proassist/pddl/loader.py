@@ -1,0 +1,68 @@
+"""The two kinds of input: a conformant problem (domain + problem) and an
+MA-COPP instance (robot domain + human domain + problem, macopp-format.md)."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+from . import ast
+from .errors import InputError, PDDLError
+from .parser import load_domain, load_problem
+
+ROBOT_DOMAIN_FILE = "robot-domain.pddl"
+HUMAN_DOMAIN_FILE = "human-domain.pddl"
+
+
+@dataclass
+class ConformantModel:
+    domain: ast.Domain
+    problem: ast.Problem
+
+
+@dataclass
+class MacoppModel:
+    robot: ast.Domain
+    human: ast.Domain
+    problem: ast.Problem
+
+
+def load_conformant(domain_path: str, problem_path: str) -> ConformantModel:
+    domain = load_domain(domain_path)
+    problem = load_problem(problem_path, domain.vocab)
+    if problem.human_init is not None or problem.robot_goal is not None:
+        raise PDDLError(
+            "this is an MA-COPP problem (:human-init/:robot-goal); use 'proassist solve'", *problem.loc
+        )
+    return ConformantModel(domain, problem)
+
+
+def find_domains(problem_path: str, robot: str | None, human: str | None) -> tuple:
+    folder = os.path.dirname(os.path.abspath(problem_path))
+    robot = robot or os.path.join(folder, ROBOT_DOMAIN_FILE)
+    human = human or os.path.join(folder, HUMAN_DOMAIN_FILE)
+    for path, what, flag in ((robot, "robot", "--robot-domain"), (human, "human", "--human-domain")):
+        if not os.path.exists(path):
+            raise InputError(f"{path}: no {what} domain here (give one with {flag})")
+    return robot, human
+
+
+def load_macopp(problem_path: str, robot_domain: str | None = None, human_domain: str | None = None) -> MacoppModel:
+    robot_path, human_path = find_domains(problem_path, robot_domain, human_domain)
+    robot = load_domain(robot_path)
+    human = load_domain(human_path)
+    for a in human.actions:
+        if a.observation is not None or a.observe is not None:
+            raise PDDLError(f"human action '{a.name}': :observation/:observe belong in the robot domain", *a.loc)
+    if human.belief_variants:
+        v = next(iter(human.belief_variants.values()))
+        raise PDDLError(f"'{v.name}': belief variants belong in the robot domain", *v.loc)
+    vocab = robot.vocab.merge(human.vocab)
+    problem = load_problem(problem_path, vocab)
+    if not problem.init.is_complete or problem.init.negated:
+        raise PDDLError(
+            "the :init of an MA-COPP problem is the true state (atoms only); "
+            "put H's uncertainty in :human-init",
+            *problem.init.loc,
+        )
+    return MacoppModel(robot, human, problem)

@@ -1,0 +1,102 @@
+"""The one interface every conformant planner for H implements.
+
+A query is a belief (frozenset of states) and limits; the answer a PlanResult
+with a status — never just "no plan". Before a query reaches a backend, states
+are projected onto the fluents H's task can read (goal, preconditions, effect
+conditions): the others never influence what H can do, so the projected belief
+has the same conformant plans and costs, is often much smaller, and transposed
+beliefs share a cache entry.
+"""
+
+from __future__ import annotations
+
+import time
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+
+from ..ground.task import Task
+
+SOLVED, UNSOLVABLE, LIMIT, FAILED = "solved", "unsolvable", "limit", "failed"
+
+
+@dataclass(frozen=True)
+class Limits:
+    time_s: float = 60.0
+    expansions: int | None = None
+    max_beliefs: int | None = 2_000_000  # stored belief nodes, a proxy for memory
+
+
+@dataclass
+class PlanResult:
+    status: str  # SOLVED, UNSOLVABLE, LIMIT (time/expansions/memory) or FAILED (backend error)
+    plan: tuple = ()  # ground action names, lower case
+    cost: float = float("inf")
+    stats: dict = field(default_factory=dict)
+    message: str = ""
+
+    @property
+    def solved(self) -> bool:
+        return self.status == SOLVED
+
+
+def relevant_mask(task: Task) -> int:
+    m = 0
+    for pos, neg in task.goal:
+        m |= pos | neg
+    for a in task.actions:
+        for pos, neg in a.pre:
+            m |= pos | neg
+        for e in a.effects:
+            m |= e.cond_pos | e.cond_neg
+    return m
+
+
+class ConformantPlanner(ABC):
+    """Answers: a cheapest (or some) conformant plan for H's task from a belief."""
+
+    name = "abstract"
+    optimal = True  # costs are optimal, so C_H is well defined (the contract's default)
+
+    def __init__(self, task: Task, limits: Limits = Limits()):
+        self.task = task
+        self.limits = limits
+        self.mask = relevant_mask(task)
+        self.cache: dict = {}
+        self.queries = 0
+        self.cache_hits = 0
+
+    def project(self, belief) -> frozenset:
+        m = self.mask
+        return frozenset(s & m for s in belief)
+
+    def solve(self, belief) -> PlanResult:
+        """Plan from ``belief``; results are cached by projected belief."""
+        self.queries += 1
+        key = self.project(belief)
+        hit = self.cache.get(key)
+        if hit is not None:
+            self.cache_hits += 1
+            return hit
+        t0 = time.perf_counter()
+        result = self._solve(key)
+        result.stats.setdefault("time_s", time.perf_counter() - t0)
+        result.stats.setdefault("belief_size", len(key))
+        if result.status != FAILED:  # a crashed backend may do better next time
+            self.cache[key] = result
+        return result
+
+    def solve_many(self, beliefs: list) -> list:
+        return [self.solve(b) for b in beliefs]
+
+    @abstractmethod
+    def _solve(self, belief: frozenset) -> PlanResult:
+        """Plan from a projected belief."""
+
+    def close(self) -> None:
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()

@@ -1,0 +1,76 @@
+"""The reference conformant planner: optimal A* over explicit belief states.
+
+Small and obviously correct, it is the oracle the faster planners are tested
+against. A belief node is the frozenset of its states; an action is applicable
+when its precondition holds in every state; the goal must hold in every state.
+The heuristic is max over the belief of h_max (admissible, see hmax.py).
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import time
+
+from ..ground.task import holds
+from .hmax import INF, HMax
+from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
+
+
+class ReferencePlanner(ConformantPlanner):
+    name = "reference"
+    optimal = True
+
+    def __init__(self, task, limits: Limits = Limits()):
+        super().__init__(task, limits)
+        self.h = HMax(task)
+
+    def _solve(self, start: frozenset) -> PlanResult:
+        task, lim = self.task, self.limits
+        deadline = time.perf_counter() + lim.time_s if lim.time_s else None
+        goal = task.goal
+        h0 = self.h.belief(start)
+        if h0 == INF:
+            return PlanResult(UNSOLVABLE, stats={"expanded": 0}, message="goal unreachable from some state")
+        g = {start: 0.0}
+        parent = {start: None}
+        tie = itertools.count()
+        heap = [(h0, h0, next(tie), start)]
+        expanded = 0
+        while heap:
+            f, _, _, b = heapq.heappop(heap)
+            gb = g[b]
+            if gb + self.h.belief(b) < f - 1e-9:
+                continue  # stale entry
+            if all(holds(goal, s) for s in b):
+                return PlanResult(SOLVED, self._plan(parent, b), gb, {"expanded": expanded})
+            expanded += 1
+            if lim.expansions is not None and expanded > lim.expansions:
+                return PlanResult(LIMIT, stats={"expanded": expanded}, message="expansion limit")
+            if deadline is not None and time.perf_counter() > deadline:
+                return PlanResult(LIMIT, stats={"expanded": expanded}, message="time limit")
+            if lim.max_beliefs is not None and len(g) > lim.max_beliefs:
+                return PlanResult(LIMIT, stats={"expanded": expanded}, message="memory limit")
+            for a in task.actions:
+                if not all(a.applicable(s) for s in b):
+                    continue
+                nb = frozenset(a.apply(s) for s in b)
+                ng = gb + a.cost
+                if ng < g.get(nb, INF):
+                    if deadline is not None and time.perf_counter() > deadline:
+                        return PlanResult(LIMIT, stats={"expanded": expanded}, message="time limit")
+                    hv = self.h.belief(nb)
+                    if hv == INF:
+                        continue
+                    g[nb] = ng
+                    parent[nb] = (b, a.name)
+                    heapq.heappush(heap, (ng + hv, hv, next(tie), nb))
+        return PlanResult(UNSOLVABLE, stats={"expanded": expanded}, message="search space exhausted")
+
+    @staticmethod
+    def _plan(parent: dict, b) -> tuple:
+        out = []
+        while parent[b] is not None:
+            b, name = parent[b]
+            out.append(name)
+        return tuple(reversed(out))

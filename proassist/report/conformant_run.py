@@ -1,0 +1,44 @@
+"""One conformant run end to end: parse, ground, B0, plan, validate — as a record
+with the keys of ``proassist conformant --json`` (macopp-format.md)."""
+
+from __future__ import annotations
+
+import time
+
+from ..belief.initial import InitialBelief
+from ..ground.conformant import ground_conformant
+from ..pddl.loader import load_conformant
+from ..planners import SOLVED, Limits, make_planner
+from ..validate.conformant import validate_conformant
+
+
+class InvalidPlanError(RuntimeError):
+    """A planner returned a plan the validator rejects: a bug, never printed as a plan."""
+
+
+def run_conformant(domain_path: str, problem_path: str, planner: str = "reference",
+                   limits: Limits = Limits(), max_belief: int = 1_000_000, **planner_options) -> dict:
+    t0 = time.perf_counter()
+    model = load_conformant(domain_path, problem_path)
+    ct = ground_conformant(model)
+    init = InitialBelief(ct.init, max_belief)
+    states = init.states()
+    with make_planner(planner, ct.task, limits, **planner_options) as p:
+        result = p.solve(states)
+    record = {
+        "status": result.status,
+        "plan": list(result.plan),
+        "cost": result.cost if result.status == SOLVED else None,
+        "belief_size": len(states),
+        "time_s": round(time.perf_counter() - t0, 6),
+        "planner": planner,
+        "message": result.message,
+        "stats": {k: v for k, v in result.stats.items() if k != "time_s"},
+    }
+    if result.status == SOLVED:
+        verdict = validate_conformant(model.domain, model.problem, list(result.plan), max_belief)
+        if not verdict.valid:
+            raise InvalidPlanError(f"{planner} returned an invalid plan: {verdict.message}")
+        record["valid"] = True
+        record["cost"] = verdict.cost
+    return record

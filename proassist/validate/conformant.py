@@ -1,0 +1,91 @@
+"""Conformant plan validation: simulate the plan from every state of the belief."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from ..pddl import ast
+from .lifted import LiftedModel, PlanSyntaxError, enumerate_init
+
+_STEP_PREFIX = re.compile(r"^\s*(step\s+)?\d+\s*:\s*", re.IGNORECASE)
+
+
+@dataclass
+class Verdict:
+    valid: bool
+    cost: float = 0.0
+    message: str = ""
+    states: int = 0
+
+
+def read_plan(text: str) -> list:
+    """Actions from a plan file: '(act a b)' per line, or 'act a b', optionally
+    after 'N:' or 'step N:' (IPC and Conformant-FF styles); ';' starts a comment."""
+    steps = []
+    for line in text.splitlines():
+        line = line.split(";", 1)[0].strip()
+        if not line:
+            continue
+        line = _STEP_PREFIX.sub("", line)
+        if line.startswith("("):
+            end = line.find(")")
+            if end < 0:
+                raise PlanSyntaxError(f"unclosed '(' in plan line {line!r}")
+            line = line[1:end]
+        steps.append("(" + " ".join(line.lower().split()) + ")")
+    return steps
+
+
+def simulate(model: LiftedModel, domain: ast.Domain, states: list, plan: list, goal) -> Verdict:
+    """Is ``plan`` applicable from, and does it reach ``goal`` in, every state?"""
+    steps = [model.parse_step(domain, s) for s in plan]
+    costs = set()
+    for n, s0 in enumerate(states):
+        s, cost = s0, 0.0
+        for k, (action, args) in enumerate(steps, 1):
+            nxt = model.apply(action, args, s)
+            if nxt is None:
+                return Verdict(False, message=f"step {k} {plan[k - 1]} is not applicable in world {n + 1}: "
+                               + _describe(s0), states=len(states))
+            s, c = nxt
+            cost += c
+        if not model.holds(goal, s, {}):
+            return Verdict(False, message=f"the goal does not hold at the end in world {n + 1}: "
+                           + _describe(s0), states=len(states))
+        costs.add(cost)
+    total = max(costs) if costs else 0.0
+    return Verdict(True, total, "", len(states))
+
+
+def _describe(state: frozenset) -> str:
+    return " ".join("(" + " ".join((p,) + a) + ")" for p, a in sorted(state))
+
+
+def _declares_costs(domain: ast.Domain) -> bool:
+    def has(eff):
+        if isinstance(eff, ast.Increase):
+            return True
+        if isinstance(eff, (ast.EAnd, ast.OneOf)):
+            return any(has(e) for e in eff.parts)
+        if isinstance(eff, (ast.When, ast.EForall)):
+            return has(eff.effect)
+        return False
+
+    return ":action-costs" in domain.requirements or any(has(a.effect) for a in domain.actions)
+
+
+def plan_cost(domain: ast.Domain, plan: list, cost_sum: float) -> float:
+    """Length, or the sum of action costs where the domain declares them (the contract)."""
+    return cost_sum if _declares_costs(domain) else float(len(plan))
+
+
+def validate_conformant(domain: ast.Domain, problem: ast.Problem, plan: list, cap: int = 1_000_000) -> Verdict:
+    model = LiftedModel(problem.vocab, problem.init.fvalues)
+    states = enumerate_init(model, problem.init, cap)
+    if not states:
+        return Verdict(False, message="the initial belief is empty")
+    v = simulate(model, domain, states, plan, problem.goal)
+    if v.valid:
+        v.cost = plan_cost(domain, plan, v.cost)
+    return v

@@ -1,0 +1,182 @@
+"""A second, independent semantics of the parsed model, for validation.
+
+It shares nothing with grounding, bitsets, belief enumeration or the planners:
+states are frozensets of ``(pred, args)`` atoms (static ones included), actions
+are applied straight from their lifted schemas, and the initial belief is
+enumerated by plain backtracking over the atoms the init leaves open.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+from ..pddl import ast
+from ..pddl.errors import BeliefTooLarge, InputError
+
+
+class PlanSyntaxError(InputError):
+    pass
+
+
+class LiftedModel:
+    def __init__(self, vocab, fvalues: dict):
+        self.vocab = vocab
+        self.fvalues = fvalues
+
+    # ---------------------------------------------------------------- terms
+    def _objs(self, params: tuple):
+        return [self.vocab.objects_of(p.types) for p in params]
+
+    def _ext(self, params: tuple, b: dict):
+        for combo in itertools.product(*self._objs(params)):
+            bb = dict(b)
+            bb.update(zip((p.name for p in params), combo))
+            yield bb
+
+    @staticmethod
+    def _atom(a: ast.Atom, b: dict) -> tuple:
+        return (a.pred, tuple(b.get(t, t) for t in a.args))
+
+    # ------------------------------------------------------------- formulas
+    def holds(self, f, state: frozenset, b: dict) -> bool:
+        if isinstance(f, ast.Atom):
+            return self._atom(f, b) in state
+        if isinstance(f, ast.Eq):
+            return b.get(f.left, f.left) == b.get(f.right, f.right)
+        if isinstance(f, ast.Not):
+            return not self.holds(f.arg, state, b)
+        if isinstance(f, ast.And):
+            return all(self.holds(p, state, b) for p in f.parts)
+        if isinstance(f, ast.Or):
+            return any(self.holds(p, state, b) for p in f.parts)
+        if isinstance(f, ast.Exists):
+            return any(self.holds(f.body, state, bb) for bb in self._ext(f.params, b))
+        if isinstance(f, ast.Forall):
+            return all(self.holds(f.body, state, bb) for bb in self._ext(f.params, b))
+        raise TypeError(f)
+
+    # -------------------------------------------------------------- effects
+    def effect_outcomes(self, eff, state: frozenset, b: dict) -> list:
+        """Possible (adds, dels, cost) of an effect evaluated in ``state``."""
+        if isinstance(eff, ast.Add):
+            return [({self._atom(eff.atom, b)}, set(), 0.0)]
+        if isinstance(eff, ast.Del):
+            return [(set(), {self._atom(eff.atom, b)}, 0.0)]
+        if isinstance(eff, ast.Unknown):
+            a = self._atom(eff.atom, b)
+            return [({a}, set(), 0.0), (set(), {a}, 0.0)]
+        if isinstance(eff, ast.OneOf):
+            return [o for part in eff.parts for o in self.effect_outcomes(part, state, b)]
+        if isinstance(eff, ast.When):
+            if self.holds(eff.cond, state, b):
+                return self.effect_outcomes(eff.effect, state, b)
+            return [(set(), set(), 0.0)]
+        if isinstance(eff, ast.Increase):
+            amount = eff.amount
+            if isinstance(amount, ast.FTerm):
+                amount = self.fvalues[(amount.name, tuple(b.get(t, t) for t in amount.args))]
+            return [(set(), set(), float(amount))]
+        if isinstance(eff, ast.EAnd):
+            parts = list(eff.parts)
+        elif isinstance(eff, ast.EForall):
+            parts = [(eff.effect, bb) for bb in self._ext(eff.params, b)]
+            return self._conjoin([self.effect_outcomes(e, state, bb) for e, bb in parts])
+        else:
+            raise TypeError(eff)
+        return self._conjoin([self.effect_outcomes(e, state, b) for e in parts])
+
+    @staticmethod
+    def _conjoin(lists: list) -> list:
+        acc = [(set(), set(), 0.0)]
+        for options in lists:
+            acc = [(a1 | a2, d1 | d2, c1 + c2) for a1, d1, c1 in acc for a2, d2, c2 in options]
+        return acc
+
+    def successors(self, eff, state: frozenset, b: dict) -> list:
+        """Delete-then-add, for each possible outcome: [(state', cost)]."""
+        return [((state - dels) | adds, cost) for adds, dels, cost in self.effect_outcomes(eff, state, b)]
+
+    def apply(self, action: ast.Action, args: tuple, state: frozenset):
+        """(state', cost) for a deterministic action, or None if not applicable."""
+        b = dict(zip((p.name for p in action.params), args))
+        if not self.holds(action.precondition, state, b):
+            return None
+        ((nxt, cost),) = self.successors(action.effect, state, b)
+        return nxt, cost
+
+    # ----------------------------------------------------------- plan steps
+    def parse_step(self, domain: ast.Domain, text: str):
+        """'(name a b)' -> (Action, args), checking name, arity and types."""
+        parts = text.strip().strip("()").lower().split()
+        if not parts:
+            raise PlanSyntaxError(f"empty action {text!r}")
+        action = domain.action(parts[0])
+        if action is None:
+            raise PlanSyntaxError(f"unknown action '{parts[0]}' in {text!r}")
+        args = tuple(parts[1:])
+        if len(args) != len(action.params):
+            raise PlanSyntaxError(f"{text!r}: '{action.name}' takes {len(action.params)} argument(s)")
+        for o, p in zip(args, action.params):
+            if o not in self.vocab.objects:
+                raise PlanSyntaxError(f"{text!r}: unknown object '{o}'")
+            if not self.vocab.fits(self.vocab.objects[o], p.types):
+                raise PlanSyntaxError(f"{text!r}: '{o}' is not of type {'/'.join(p.types)}")
+        return action, args
+
+
+# ------------------------------------------------------------------ beliefs
+def _ground_atoms(f, out: set) -> set:
+    if isinstance(f, ast.Atom):
+        out.add((f.pred, f.args))
+    elif isinstance(f, ast.Not):
+        _ground_atoms(f.arg, out)
+    elif isinstance(f, (ast.And, ast.Or)):
+        for p in f.parts:
+            _ground_atoms(p, out)
+    return out
+
+
+def enumerate_init(model: LiftedModel, init: ast.Init, cap: int = 1_000_000) -> list:
+    """Every complete state an init allows (closed world), by backtracking over
+    its open atoms; a constraint is checked as soon as all its atoms have values."""
+    constraints = [("oneof", g) for g in init.oneofs] + [("or", g) for g in init.ors]
+    constraints += [("or", (a,)) for a in init.facts] + [("or", (ast.Not(a),)) for a in init.negated]
+    open_atoms = []
+    for a in init.unknown:
+        open_atoms.append((a.pred, a.args))
+    for _, group in constraints[: len(init.oneofs) + len(init.ors)]:
+        for f in group:
+            open_atoms.extend(sorted(_ground_atoms(f, set())))
+    open_atoms = list(dict.fromkeys(open_atoms))
+    open_set = set(open_atoms)
+    base = {(a.pred, a.args) for a in init.facts if (a.pred, a.args) not in open_set}
+    position = {a: i for i, a in enumerate(open_atoms)}
+    due = [[] for _ in range(len(open_atoms) + 1)]  # constraints checkable after atom i
+    for kind, group in constraints:
+        atoms = set()
+        for f in group:
+            _ground_atoms(f, atoms)
+        last = max((position[a] + 1 for a in atoms if a in open_set), default=0)
+        due[last].append((kind, group))
+    out = []
+
+    def ok(cs, state):
+        for kind, group in cs:
+            n = sum(1 for f in group if model.holds(f, state, {}))
+            if (kind == "oneof" and n != 1) or (kind == "or" and n == 0):
+                return False
+        return True
+
+    def rec(i: int, state: frozenset):
+        if not ok(due[i], state):
+            return
+        if i == len(open_atoms):
+            out.append(state)
+            if len(out) > cap:
+                raise BeliefTooLarge(len(out), cap, "initial belief")
+            return
+        rec(i + 1, state)
+        rec(i + 1, state | {open_atoms[i]})
+
+    rec(0, frozenset(base))
+    return out
