@@ -38,6 +38,20 @@ def _dnf_value(dnf: tuple, t: int, f: int):
     return None if undecided else False
 
 
+def _literals(dnfs: tuple):
+    """[(positive, bit)] when every member is a single literal, else None."""
+    out = []
+    for d in dnfs:
+        if len(d) != 1:
+            return None
+        pos, neg = d[0]
+        m = pos | neg
+        if m & (m - 1) or not m:
+            return None
+        out.append((bool(pos), m))
+    return out
+
+
 def _check(constraint, t: int, f: int) -> bool:
     """False when the constraint is already violated under the partial assignment."""
     kind, dnfs = constraint
@@ -102,35 +116,86 @@ class InitialBelief:
         self.size = size
 
     def _enumerate(self, vars_: list, cons: list) -> list:
+        """All assignments of one component: DPLL-style branching with unit
+        propagation on constraints whose members are literals."""
         fixed = self.init.fixed
         known = 0
-        for c, m in cons:
+        for _, m in cons:
             known |= m
-        order = vars_
-        out = []
-        # fluents outside the component but inside its constraints are fixed
-        base_t = fixed & known
-        base_f = ~fixed & known
+        comp = 0
         for i in vars_:
-            base_f &= ~(1 << i)
-        by_var = {i: [c for c, m in cons if m >> i & 1] for i in vars_}
+            comp |= 1 << i
+        # fluents outside the component but inside its constraints are fixed
+        base_t, base_f = fixed & known & ~comp, ~fixed & known & ~comp
+        literal_cons = [(c[0], _literals(c[1])) for c, _ in cons if _literals(c[1]) is not None]
+        other_cons = [c for c, _ in cons if _literals(c[1]) is None]
+        oneof_vars = [i for kind, lits in literal_cons if kind == "oneof" for _, bit in lits for i in [bit.bit_length() - 1]]
+        order = list(dict.fromkeys([i for i in oneof_vars if comp >> i & 1] + list(vars_)))
+        out = []
         cap = self.cap
 
-        def rec(k: int, t: int, f: int):
-            if k == len(order):
-                if all(_check(c, t, f) for c, _ in cons):
-                    out.append(t & ~fixed)
-                    if len(out) > cap:
-                        raise BeliefTooLarge(len(out), cap, "initial belief")
-                return
-            bit = 1 << order[k]
-            for val in (False, True):
-                t2, f2 = (t | bit, f) if val else (t, f | bit)
-                if all(_check(c, t2, f2) for c in by_var[order[k]]):
-                    rec(k + 1, t2, f2)
+        watch: dict = {}  # fluent bit -> indices of literal constraints over it
+        for ci, (_, lits) in enumerate(literal_cons):
+            for _, bit in lits:
+                watch.setdefault(bit, []).append(ci)
 
-        rec(0, base_t, base_f)
-        return out
+        def propagate(t: int, f: int, todo):
+            """Unit propagation from the constraints in ``todo`` (indices)."""
+            todo = list(todo)
+            while todo:
+                kind, lits = literal_cons[todo.pop()]
+                trues, open_ = 0, []
+                for positive, bit in lits:
+                    if (t if positive else f) & bit:
+                        trues += 1
+                    elif not (f if positive else t) & bit:
+                        open_.append((positive, bit))
+                forced = []
+                if kind == "or":
+                    if trues:
+                        continue
+                    if not open_:
+                        return None
+                    if len(open_) == 1:
+                        forced = open_
+                else:
+                    if trues > 1 or (trues == 0 and not open_):
+                        return None
+                    if trues == 1:
+                        forced = [(not positive, bit) for positive, bit in open_]  # the rest are false
+                    elif len(open_) == 1:
+                        forced = open_
+                for positive, bit in forced:
+                    if positive:
+                        t |= bit
+                    else:
+                        f |= bit
+                    if t & f:
+                        return None
+                    todo.extend(watch[bit])
+            return t, f
+
+        # explicit stack: components may have thousands of fluents
+        stack = [(base_t, base_f, range(len(literal_cons)))]
+        while stack:
+            t, f, todo = stack.pop()
+            tf = propagate(t, f, todo)
+            if tf is None:
+                continue
+            t, f = tf
+            if not all(_check(c, t, f) for c in other_cons):
+                continue
+            for i in order:
+                bit = 1 << i
+                if not (t | f) & bit:
+                    stack.append((t, f | bit, watch.get(bit, ())))
+                    stack.append((t | bit, f, watch.get(bit, ())))
+                    break
+            else:
+                out.append(t & comp)
+                if len(out) > cap:
+                    raise BeliefTooLarge(len(out), cap, "initial belief")
+        return sorted(out)
 
     def states(self) -> frozenset:
         if self.size > self.cap:

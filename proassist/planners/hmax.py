@@ -3,9 +3,15 @@
 Admissible for the classical task from a state; the maximum over a belief's
 states is admissible for the conformant task, since a conformant plan is a plan
 from each of its states. Negative conditions are relaxed away.
+
+Computed by generalised Dijkstra over unary relaxed operators: one per
+(action, precondition term, conditional effect), whose conditions are the term's
+and the effect's positive fluents.
 """
 
 from __future__ import annotations
+
+import heapq
 
 from ..ground.task import Task, iter_bits
 
@@ -15,13 +21,21 @@ INF = float("inf")
 class HMax:
     def __init__(self, task: Task):
         self.n = len(task.fluents)
-        self.ops = []
+        conds, adds, costs = [], [], []
         for a in task.actions:
-            pre = [list(iter_bits(pos)) for pos, _ in a.pre]
-            effs = [(list(iter_bits(e.cond_pos)), list(iter_bits(e.add))) for e in a.effects if e.add]
-            if effs:
-                self.ops.append((pre, effs, a.cost))
-        self.goal = [list(iter_bits(pos)) for pos, _ in task.goal]
+            for pos, _ in a.pre:
+                for e in a.effects:
+                    if e.add:
+                        conds.append(tuple(iter_bits(pos | e.cond_pos)))
+                        adds.append(tuple(iter_bits(e.add)))
+                        costs.append(a.cost)
+        self.conds, self.adds, self.costs = conds, adds, costs
+        self.watch = [[] for _ in range(self.n)]  # fluent -> operators it conditions
+        for u, c in enumerate(conds):
+            for f in c:
+                self.watch[f].append(u)
+        self.free_ops = [u for u, c in enumerate(conds) if not c]
+        self.goal = [tuple(iter_bits(pos)) for pos, _ in task.goal]
         self.memo: dict = {}
 
     def __call__(self, s: int) -> float:
@@ -31,25 +45,56 @@ class HMax:
         return v
 
     def _compute(self, s: int) -> float:
-        cost = [INF] * self.n
-        for i in iter_bits(s):
-            cost[i] = 0.0
-        changed = True
-        while changed:
-            changed = False
-            for pre, effs, c in self.ops:
-                pc = min((max((cost[f] for f in term), default=0.0) for term in pre), default=INF)
-                if pc == INF:
-                    continue
-                for cond, adds in effs:
-                    cc = max(pc, max((cost[f] for f in cond), default=0.0)) + c
-                    if cc == INF:
-                        continue
-                    for f in adds:
-                        if cc < cost[f]:
-                            cost[f] = cc
-                            changed = True
-        return min((max((cost[f] for f in term), default=0.0) for term in self.goal), default=INF)
+        if not self.goal:
+            return INF
+        dist = [INF] * self.n
+        missing = [len(c) for c in self.conds]
+        reached = [0.0] * len(self.conds)  # max cost over the operator's conditions so far
+        heap = []
+        for f in iter_bits(s):
+            dist[f] = 0.0
+            heap.append((0.0, f))
+        for u in self.free_ops:
+            self._fire(u, 0.0, dist, heap)
+        heapq.heapify(heap)
+        goal_left = [len(t) for t in self.goal]
+        if any(n == 0 for n in goal_left):
+            return 0.0
+        goal_of = {}
+        for k, t in enumerate(self.goal):
+            for f in t:
+                goal_of.setdefault(f, []).append(k)
+        done = [False] * self.n
+        while heap:
+            d, f = heapq.heappop(heap)
+            if done[f] or d > dist[f]:
+                continue
+            done[f] = True
+            for k in goal_of.get(f, ()):
+                goal_left[k] -= 1
+                if goal_left[k] == 0:
+                    return d  # terms complete in cost order: the first is the minimum
+            for u in self.watch[f]:
+                if d > reached[u]:
+                    reached[u] = d
+                missing[u] -= 1
+                if missing[u] == 0:
+                    self._fire(u, reached[u], dist, heap)
+        return INF
+
+    def _fire(self, u: int, base: float, dist: list, heap: list) -> None:
+        c = base + self.costs[u]
+        for g in self.adds[u]:
+            if c < dist[g]:
+                dist[g] = c
+                heapq.heappush(heap, (c, g))
 
     def belief(self, belief) -> float:
-        return max((self(s) for s in belief), default=0.0)
+        best = 0.0
+        for s in belief:
+            v = self(s)
+            if v > best:
+                best = v
+                if v == INF:
+                    break
+        return best

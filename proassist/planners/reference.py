@@ -3,7 +3,9 @@
 Small and obviously correct, it is the oracle the faster planners are tested
 against. A belief node is the frozenset of its states; an action is applicable
 when its precondition holds in every state; the goal must hold in every state.
-The heuristic is max over the belief of h_max (admissible, see hmax.py).
+The heuristic is the maximum over the belief's states of their exact classical
+cost h*(s) where that state space is small, else of h_max (both admissible, see
+hstar.py and hmax.py).
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import time
 
 from ..ground.task import holds
 from .hmax import INF, HMax
+from .hstar import HStar
 from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
 
 
@@ -21,9 +24,9 @@ class ReferencePlanner(ConformantPlanner):
     name = "reference"
     optimal = True
 
-    def __init__(self, task, limits: Limits = Limits()):
+    def __init__(self, task, limits: Limits = Limits(), heuristic: str = "hstar"):
         super().__init__(task, limits)
-        self.h = HMax(task)
+        self.h = HStar(task) if heuristic == "hstar" else HMax(task)
 
     def _solve(self, start: frozenset) -> PlanResult:
         task, lim = self.task, self.limits
