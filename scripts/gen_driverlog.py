@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Write the MA-COPP Driverlog problems pddl/driverlog/pNN.pddl from the IPC-2002 maps.
 
-Each problem keeps one IPC pfile's map (locations, roads `link`, footpaths
-`path`) and its names; the scenario on top is the table PROBLEMS below:
-H (driver1) starts driving truck1 at her post, R (driver2) drives truck2, a
-few packages, some of whose locations H only knows as a oneof. Package
-positions and goals, and H's own goals for driver1/truck1, come from the
-pfile unless the table overrides them (pfile1's packages start at their goals).
+Each problem keeps one IPC pfile's map (locations on roads, `link`) and its
+names; the scenario on top is the table PROBLEMS below: H (driver1) drives
+truck1 and stays at her post, truck1's pfile location; R (driver2) drives
+truck2 from truck2's pfile location; a few packages, some of whose locations H
+only knows as a oneof. Package positions and goals, and the goal for truck1,
+come from the pfile unless the table overrides them (pfile1's packages start
+at their goals). Footpaths and the drivers' goals are left out: H and R never
+leave their trucks (docs/driverlog.md).
 Deterministic: same pfiles in, same bytes out.
 
     python3 scripts/gen_driverlog.py [--ipc DIR] [--out DIR]
@@ -24,7 +26,7 @@ import sys
 REPO = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from proassist.pddl import ast, load_domain, load_problem  # noqa: E402
+from proassist.pddl import InputError, ast, load_domain, load_problem  # noqa: E402
 
 DEFAULT_IPC = "/work/shared/data/driverlog-ipc2002"
 H_DRIVER, H_TRUCK, R_DRIVER, R_TRUCK = "driver1", "truck1", "driver2", "truck2"
@@ -36,7 +38,6 @@ def pkg(name, candidates=None, at=None, goal=None):
     return {"name": name, "candidates": candidates, "at": at, "goal": goal}
 
 
-# truck_goal: where truck1 must end; default: the pfile's goal for truck1, if any.
 # robot_goal: R's side goal (:robot-goal), as (object, location) pairs.
 PROBLEMS = {
     "p01": dict(pfile=1, packages=[pkg("package1", ("s1", "s2"), at="s2", goal="s0")]),
@@ -87,8 +88,8 @@ def problem_text(name: str, spec: dict, ipc: pathlib.Path, domain) -> str:
     prob, init, goal = ipc_facts(pfile, domain)
     on_road = {x for pred, args in init if pred == "link" for x in args}
     locations = [o for o, t in prob.objects.items() if t == "location" and o in on_road]
-    post = spec.get("h_at") or where(init, H_TRUCK)
-    r_at = spec.get("r_at") or where(init, R_TRUCK)
+    post = where(init, H_TRUCK)
+    r_at = where(init, R_TRUCK)
     roads = sorted(args for pred, args in init if pred == "link")
     static = [f"(human {H_DRIVER})", f"(robot {R_DRIVER})", f"(in-view {post})"]
     static += [f"(link {a} {b})" for a, b in roads]
@@ -110,9 +111,8 @@ def problem_text(name: str, spec: dict, ipc: pathlib.Path, domain) -> str:
         if target is None:
             raise SystemExit(f"{name}: pfile{spec['pfile']} gives {p['name']} no goal; set one in the table")
         goals.append(f"(at {p['name']} {target})")
-    truck_goal = spec.get("truck_goal", goal.get(H_TRUCK))
-    if truck_goal:
-        goals.append(f"(at {H_TRUCK} {truck_goal})")
+    if H_TRUCK in goal:
+        goals.append(f"(at {H_TRUCK} {goal[H_TRUCK]})")
     robot_goal = [f"(at {o} {loc})" for o, loc in spec.get("robot_goal", ())]
     objects = [
         f"{H_DRIVER} {R_DRIVER} - driver",
@@ -157,11 +157,16 @@ def main(argv=None) -> int:
     if not (ipc / "domain.pddl").is_file():
         print(f"{ipc}: no IPC Driverlog domain.pddl here (give the folder with --ipc)", file=sys.stderr)
         return 2
-    domain = load_domain(str(ipc / "domain.pddl"))
     out = pathlib.Path(args.out)
+    try:
+        domain = load_domain(str(ipc / "domain.pddl"))
+        texts = {name: problem_text(name, spec, ipc, domain) for name, spec in PROBLEMS.items()}
+    except InputError as err:
+        print(err, file=sys.stderr)
+        return 2
     out.mkdir(parents=True, exist_ok=True)
-    for name, spec in PROBLEMS.items():
-        (out / f"{name}.pddl").write_text(problem_text(name, spec, ipc, domain))
+    for name, text in texts.items():
+        (out / f"{name}.pddl").write_text(text)
         print(f"wrote {out / name}.pddl")
     return 0
 

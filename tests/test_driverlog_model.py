@@ -10,10 +10,12 @@ from __future__ import annotations
 import dataclasses
 import functools
 import re
+import subprocess
+import sys
 
 import pytest
 
-from conftest import REPO
+from conftest import DRIVERLOG, REPO
 from proassist.belief.initial import InitialBelief
 from proassist.belief.update import ReplayError, replay
 from proassist.ground.macopp import FULL, TOKEN, ground_macopp
@@ -108,6 +110,17 @@ def lifted_reaches_goal(name: str, robot_plan, human_plan) -> bool:
 
 
 # ------------------------------------------------------------------ every problem
+def test_committed_problems_are_what_the_generator_writes(tmp_path):
+    script = REPO / "scripts" / "gen_driverlog.py"
+    done = subprocess.run([sys.executable, str(script), "--ipc", str(DRIVERLOG), "--out", str(tmp_path)],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == [f"{n}.pddl" for n in PROBLEMS]
+    for n in PROBLEMS:
+        assert (tmp_path / f"{n}.pddl").read_text() == (DL / f"{n}.pddl").read_text(), n
+
+
+
 @pytest.mark.parametrize("name", PROBLEMS)
 def test_parses_grounds_and_h_belief_holds_the_truth(name):
     inst = instance(name)
@@ -162,6 +175,9 @@ ASSISTANCE = [
     # back and unload it at s0. B = {I}; H: drive s0-s1 = 1.
     ("p01", [SEEN_S0_S2, "(load-truck-unseen package1 truck2 s2 driver2)",
              "(drive-truck-seen truck2 s2 s0 driver2)", "(unload-truck-seen package1 truck2 s0 driver2)"], 1, 1),
+    # One report: package3 still in {s1 s2}, 2 states. H's tour is as without help (s0-s1-s2-s0-s2) and
+    # package3 still needs loads at s1 and s2: 4 drives + 4 loads + 3 unloads = 11.
+    ("p02", ["(report-location package1 s2)"], 2, 11),
     # Two reports: B = {I}. H: drive s0-s1, load package2 and package3, drive s1-s2, unload package2,
     # load package1, drive s2-s0, unload package1 and package3, drive s0-s2: 4 drives + 3 + 3 = 10.
     ("p02", ["(report-location package1 s2)", "(report-location package3 s1)"], 1, 10),
@@ -173,6 +189,17 @@ ASSISTANCE = [
              "(load-truck-unseen package1 truck2 s2 driver2)", "(drive-truck-seen truck2 s2 s0 driver2)",
              "(unload-truck-seen package1 truck2 s0 driver2)", "(unload-truck-seen package3 truck2 s0 driver2)"],
      1, 4),
+    # R does all three deliveries (two cargo tokens at s1, one at s2, unload both in view at s0, drive
+    # back to s2, a last cargo token). Both packages shown at s0 must have been loaded by the three
+    # earlier tokens, which rules out package1 and package3 both at s1 (the token at s2 would have to unload
+    # one of them) or both at s2 (only one token there); in the two remaining cases truck2 holds only package2 when it
+    # returns to s2, where nothing else is left, so the last token is its unload: B = {I}.
+    # H: drive s0-s2 = 1.
+    ("p02", ["(load-truck-unseen package2 truck2 s1 driver2)", "(load-truck-unseen package3 truck2 s1 driver2)",
+             "(drive-truck-unseen truck2 s1 s2 driver2)", "(load-truck-unseen package1 truck2 s2 driver2)",
+             "(drive-truck-seen truck2 s2 s0 driver2)", "(unload-truck-seen package1 truck2 s0 driver2)",
+             "(unload-truck-seen package3 truck2 s0 driver2)", "(drive-truck-seen truck2 s0 s2 driver2)",
+             "(unload-truck-unseen package2 truck2 s2 driver2)"], 1, 1),
     # One report: package2 still in {s0 s2}, B has 2 states. H: drive s1-s0, load package1 and
     # package2, drive s0-s2, load package2, drive s2-s1, unload both: 3 drives + 3 + 2 = 8.
     ("p03", ["(report-location package1 s0)"], 2, 8),
