@@ -6,6 +6,7 @@ import click
 
 from .. import __version__
 from .conformant_cmd import conformant
+from .solve_cmd import solve
 from .validate_cmd import validate_conformant
 
 
@@ -20,4 +21,5 @@ def main():
 
 
 main.add_command(conformant)
+main.add_command(solve)
 main.add_command(validate_conformant)

@@ -1,0 +1,143 @@
+"""One MA-COPP run end to end: parse, ground, B0, H's unassisted optimum, R's
+search (MCTS + secondary search, or the exact search), the joint plan's replay
+and its independent validation — as the record ``proassist solve --json`` prints."""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from collections import Counter
+
+from ..belief.encode import write_conformant
+from ..belief.initial import InitialBelief
+from ..belief.update import learned, replay
+from ..ground.macopp import ground_macopp
+from ..pddl.loader import load_macopp
+from ..planners import SOLVED, UNSOLVABLE, Limits, make_planner
+from ..search.evaluation import NodeEvaluator
+from ..search.exact import ExactSearch
+from ..search.expansion import Expander
+from ..search.mcts import UtilityTreeSearch
+from ..search.params import SearchParams
+from ..search.secondary import best_node
+from ..search.tree import Node
+from ..validate.joint import JointValidator
+from .conformant_run import InvalidPlanError
+
+
+class PlannerLimit(RuntimeError):
+    """H's unassisted problem could not be solved within the planner's limits."""
+
+
+def _finite(x):
+    return None if x is None or math.isinf(x) else x
+
+
+class ProblemDumper:
+    """--dump-problems: the conformant PDDL emitted for each evaluated belief."""
+
+    def __init__(self, folder: str, model, inst):
+        os.makedirs(folder, exist_ok=True)
+        self.folder, self.model, self.inst, self.count = folder, model, inst, 0
+
+    def __call__(self, belief) -> None:
+        self.count += 1
+        dom, prob = write_conformant(self.model.human, self.model.problem, self.inst.task, belief,
+                                     name=f"node-{self.count}")
+        if self.count == 1:
+            with open(os.path.join(self.folder, "domain.pddl"), "w") as fh:
+                fh.write(dom)
+        with open(os.path.join(self.folder, f"node-{self.count:05d}.pddl"), "w") as fh:
+            fh.write(prob)
+
+
+def run_solve(problem: str, robot_domain: str | None = None, human_domain: str | None = None,
+              planner: str = "reference", params: SearchParams = SearchParams(), exact: bool = False,
+              limits: Limits = Limits(), max_belief: int = 1_000_000, dump_dir: str | None = None,
+              progress=None) -> dict:
+    t0 = time.perf_counter()
+    model = load_macopp(problem, robot_domain, human_domain)
+    inst = ground_macopp(model)
+    b0 = InitialBelief(inst.human_init, max_belief).states()
+    warnings = []
+    if inst.init_state not in b0:
+        warnings.append("the true initial state is not in H's initial belief (H holds a wrong belief)")
+    with make_planner(planner, inst.task, limits) as h:
+        alone = h.solve(b0)
+        if alone.status not in (SOLVED, UNSOLVABLE):
+            raise PlannerLimit(f"H's unassisted problem: {alone.status} ({alone.message})")
+        unassisted = alone.cost if alone.solved else math.inf
+        dumper = ProblemDumper(dump_dir, model, inst) if dump_dir else None
+        evaluator = NodeEvaluator(inst, h, unassisted, on_query=dumper)
+        expander = Expander(inst, params.budget, params.count_observable_only)
+        root = Node(inst.init_state, b0, 0, 0)
+        if exact:
+            search = ExactSearch(expander, evaluator, params, progress=progress)
+            best = search.run(root)
+            iterations = search.nodes
+        else:
+            search = UtilityTreeSearch(expander, evaluator, params, progress=progress)
+            best = best_node(search.run(root), params)
+            iterations = search.iterations
+        stats = {
+            "nodes": expander.generated,
+            "evaluations": evaluator.evaluations,
+            "planner_queries": h.queries,
+            "planner_cache_hits": h.cache_hits,
+            "planner_limits": evaluator.planner_limits,
+        }
+    record = {
+        "status": "none", "reason": None, "robot_plan": [], "human_plan": list(alone.plan),
+        "unassisted_cost": _finite(unassisted), "human_cost": _finite(unassisted), "decrease_pct": 0.0,
+        "k": 0, "joint_length": len(alone.plan), "objective": None, "alpha": params.alpha,
+        "iterations": iterations, "time_s": None, "steps": [], "valid": False,
+        "budget": params.budget, "planner": planner, "search": "exact" if exact else "mcts",
+        "seed": params.seed, "stats": stats, "warnings": warnings,
+    }
+    if exact:
+        record["certified"] = search.complete
+    if best is None:
+        record["reason"] = _no_plan_reason(inst, unassisted, params, exact, search, evaluator)
+    else:
+        _fill_joint_plan(record, model, inst, b0, best, unassisted, params)
+    record["time_s"] = round(time.perf_counter() - t0, 6)
+    return record
+
+
+def _fill_joint_plan(record, model, inst, b0, best: Node, unassisted, params) -> None:
+    robot_plan = [inst.robot[i].name for i in best.path()]
+    ev = best.evaluation
+    verdict = JointValidator(model).validate(robot_plan, list(ev.human_plan), _finite(unassisted),
+                                             params.budget, best.k)
+    if not verdict.valid:
+        raise InvalidPlanError("the search returned an invalid joint plan: " + "; ".join(verdict.problems))
+    steps, before = [], b0
+    for st in replay(inst, b0, robot_plan):
+        steps.append({"action": st.action, "observation": st.observation, "belief_size": len(st.belief),
+                      "learned": learned(before, st.belief, inst.task.fluents)})
+        before = st.belief
+    record.update({
+        "status": "found", "robot_plan": robot_plan, "human_plan": list(ev.human_plan),
+        "human_cost": verdict.human_cost, "k": best.k, "joint_length": len(robot_plan) + len(ev.human_plan),
+        "objective": params.objective(best.k, verdict.human_cost), "steps": steps, "valid": True,
+        "decrease_pct": (100.0 if math.isinf(unassisted)
+                         else round(100.0 * (unassisted - verdict.human_cost) / unassisted, 4)),
+    })
+
+
+def _no_plan_reason(inst, unassisted, params, exact, search, evaluator) -> str:
+    if unassisted == 0:
+        return "H needs no help: her unassisted cost is 0"
+    if params.budget <= 1:
+        return f"budget L = {params.budget} too small: k < L allows no robot action"
+    if not any(ra.action.applicable(inst.init_state) for ra in inst.robot):
+        return "R has no action applicable in the initial state"
+    if exact:
+        if search.complete:
+            return f"no robot plan with k < L = {params.budget} makes H's plan cheaper and valid (exhaustive search)"
+        return f"no assistive plan found before the {search.stop_reason} (search incomplete)"
+    reasons = Counter(ev.reason for ev in evaluator.cache.values() if not ev.success)
+    common = "; ".join(f"{r} ({n})" for r, n in reasons.most_common(3))
+    return (f"no assistive node found in {search.iterations} iterations"
+            + (f"; evaluated nodes failed because: {common}" if common else ""))

@@ -1,0 +1,94 @@
+"""Single-player MCTS building the utility tree (Algorithm 1 of the paper).
+
+Each iteration selects a node by UCT, expands one untried robot action (chosen
+with the seeded generator), evaluates the child when its depth is below L, and
+backs up reward − ε·cost. Children that change nothing (same true state and
+belief as their parent or an earlier sibling) are dropped: they only repeat a
+subtree at a higher k. A subtree with nothing left to expand is marked exhausted
+and skipped; when the whole tree is exhausted the search stops early.
+"""
+
+from __future__ import annotations
+
+import random
+import time
+
+from .evaluation import NodeEvaluator
+from .expansion import Expander
+from .params import SearchParams
+from .selection import select_child
+from .tree import Node
+
+
+class UtilityTreeSearch:
+    def __init__(self, expander: Expander, evaluator: NodeEvaluator, params: SearchParams, progress=None):
+        self.expander = expander
+        self.evaluator = evaluator
+        self.params = params
+        self.rng = random.Random(params.seed)
+        self.progress = progress  # callable(iteration) or None
+        self.iterations = 0
+
+    def value(self, node: Node) -> float:
+        """reward − ε·cost for an evaluated node (lines 14-21)."""
+        p, ev = self.params, node.evaluation
+        if ev.success:
+            return p.reward - p.epsilon * p.objective(node.k, ev.human_cost)
+        return -p.epsilon * p.failure_cost
+
+    def run(self, root: Node) -> Node:
+        p = self.params
+        deadline = time.perf_counter() + p.time_limit if p.time_limit else None
+        for it in range(1, p.iterations + 1):
+            if root.exhausted or (deadline is not None and time.perf_counter() > deadline):
+                break
+            self.iterations = it
+            node = self._select(root, it)
+            child = self._expand(node)
+            if child is None:
+                self._mark_exhausted(node)
+            else:
+                child.evaluation = self.evaluator.evaluate(child.state, child.belief)
+                self._backpropagate(child, self.value(child))
+            if self.progress is not None:
+                self.progress(it)
+        return root
+
+    def _untried(self, node: Node) -> list:
+        if node.untried is None:
+            node.untried = self.expander.applicable(node)
+        return node.untried
+
+    def _select(self, node: Node, it: int) -> Node:
+        while not self._untried(node):
+            nxt = select_child(node, it, self.params.exploration, self.params.epsilon)
+            if nxt is None:
+                return node
+            node = nxt
+        return node
+
+    def _expand(self, node: Node) -> Node | None:
+        untried = self._untried(node)
+        while untried:
+            i = untried.pop(self.rng.randrange(len(untried)))
+            child = self.expander.child(node, i)
+            if Expander.same(child, node) or any(Expander.same(child, c) for c in node.children.values()):
+                continue
+            node.children[i] = child
+            child.exhausted = not self._untried(child)  # a leaf: depth L-1, dead end or empty belief
+            return child
+        return None
+
+    @staticmethod
+    def _backpropagate(node: Node, value: float) -> None:
+        while node is not None:
+            node.visits += 1
+            node.utility += value
+            node = node.parent
+
+    def _mark_exhausted(self, node: Node) -> None:
+        while node is not None:
+            if self._untried(node) or any(not c.exhausted for c in node.children.values()):
+                return
+            node.exhausted = True
+            node = node.parent

@@ -1,0 +1,29 @@
+"""Search parameters (Algorithm 1 and the secondary search) with their defaults.
+
+The paper fixes only L = 15; the other defaults are ours, chosen so that a
+backed-up value lies in about [-0.1, 1]: success gives β − ε·cost ≈ 1, failure
+−ε·φ = −0.1, which suits the UCT constant C = 0.5.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class SearchParams:
+    budget: int = 15  # L: R's part must have k < L actions (eq. 6)
+    iterations: int = 1000  # m: MCTS iterations
+    reward: float = 1.0  # β: reward of a successful node
+    failure_cost: float = 10.0  # φ: cost of a failed node
+    epsilon: float = 0.01  # ε: weight of the cost in the backed-up value, and UCT's guard
+    exploration: float = 0.5  # C: UCT exploration constant
+    best_children: int = 1  # n: children kept per node for the secondary search
+    alpha: float = 0.5  # α: weight of k against C_H in J (eq. 3)
+    seed: int = 0
+    count_observable_only: bool = False  # k counts only steps H observes (the paper's footnote)
+    time_limit: float | None = None  # seconds for the whole search (None: no limit)
+
+    def objective(self, k: float, human_cost: float) -> float:
+        """J = α·k + (1−α)·C_H (eq. 3)."""
+        return self.alpha * k + (1.0 - self.alpha) * human_cost

@@ -1,0 +1,37 @@
+"""Child selection rules (pure functions of the tree statistics)."""
+
+from __future__ import annotations
+
+import math
+
+from .tree import Node
+
+
+def uct(child: Node, iterations: int, c: float, eps: float) -> float:
+    """U/(N+ε) + C·sqrt(ln(iterations)/N), as in the paper; unvisited children first."""
+    if child.visits == 0:
+        return math.inf
+    return child.utility / (child.visits + eps) + c * math.sqrt(math.log(max(iterations, 1)) / child.visits)
+
+
+def select_child(node: Node, iterations: int, c: float, eps: float) -> Node | None:
+    """The child with the highest UCT score among those not exhausted (ties: first expanded)."""
+    best, best_score = None, -math.inf
+    for child in node.children.values():
+        if child.exhausted:
+            continue
+        score = uct(child, iterations, c, eps)
+        if score > best_score:
+            best, best_score = child, score
+    return best
+
+
+def utility(node: Node, eps: float) -> float:
+    """A node's mean backed-up value, the exploitation term of UCT."""
+    return node.utility / (node.visits + eps)
+
+
+def best_children(node: Node, n: int, eps: float) -> list:
+    """The n best children by utility, then visits (the secondary search's pruning)."""
+    ranked = sorted(node.children.values(), key=lambda ch: (-utility(ch, eps), -ch.visits))
+    return ranked[:n]
