@@ -1,0 +1,5 @@
+(define (problem toy1) (:domain toy)
+  (:objects a b - room)
+  (:init (robot-at hall) (human-at hall) (at medkit b))
+  (:human-init (robot-at hall) (human-at hall) (oneof (at medkit a) (at medkit b)))
+  (:goal (has medkit)))
