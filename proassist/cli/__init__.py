@@ -6,6 +6,7 @@ import click
 
 from .. import __version__
 from .conformant_cmd import conformant
+from .joint_cmds import evaluate, validate
 from .solve_cmd import solve
 from .validate_cmd import validate_conformant
 
@@ -22,4 +23,6 @@ def main():
 
 main.add_command(conformant)
 main.add_command(solve)
+main.add_command(validate)
+main.add_command(evaluate)
 main.add_command(validate_conformant)

@@ -84,6 +84,8 @@ class UtilityTreeSearch:
         while node is not None:
             node.visits += 1
             node.utility += value
+            if value > node.best_value:
+                node.best_value = value
             node = node.parent
 
     def _mark_exhausted(self, node: Node) -> None:

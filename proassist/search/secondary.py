@@ -20,5 +20,5 @@ def best_node(root: Node, params: SearchParams) -> Node | None:
             key = (params.objective(node.k, ev.human_cost), node.k, order)
             if best_key is None or key < best_key:
                 best, best_key = node, key
-        stack.extend(best_children(node, params.best_children, params.epsilon))
+        stack.extend(best_children(node, params.best_children, params.epsilon, params.ranking))
     return best

@@ -31,7 +31,20 @@ def utility(node: Node, eps: float) -> float:
     return node.utility / (node.visits + eps)
 
 
-def best_children(node: Node, n: int, eps: float) -> list:
-    """The n best children by utility, then visits (the secondary search's pruning)."""
-    ranked = sorted(node.children.values(), key=lambda ch: (-utility(ch, eps), -ch.visits))
-    return ranked[:n]
+RANKINGS = ("best", "mean")
+
+
+def best_children(node: Node, n: int, eps: float, rank: str = "best") -> list:
+    """The n best children (the secondary search's pruning): by utility, then visits.
+
+    ``rank="mean"`` takes utility as the mean backed-up value (UCT's exploitation
+    term); ``"best"`` first takes the highest value backed up through the child,
+    the top score of single-player MCTS (Schadd et al. 2008): evaluations are
+    deterministic, so the best node below a child is what the child is worth, while
+    the mean also counts failures of unrelated descendants.
+    """
+    if rank == "mean":
+        key = lambda ch: (-utility(ch, eps), -ch.visits)
+    else:
+        key = lambda ch: (-ch.best_value, -utility(ch, eps), -ch.visits)
+    return sorted(node.children.values(), key=key)[:n]

@@ -27,6 +27,7 @@ class Node:
     untried: list | None = None  # robot action indices not expanded yet (None: not computed)
     visits: int = 0
     utility: float = 0.0  # sum of backed-up values
+    best_value: float = float("-inf")  # the highest value backed up through this node
     evaluation: Evaluation | None = None
     exhausted: bool = False  # nothing below can be expanded any more
 

@@ -1,0 +1,90 @@
+"""``proassist validate`` (a joint plan) and ``proassist evaluate`` (a given R plan)."""
+
+from __future__ import annotations
+
+import json
+import sys
+
+import click
+
+from ..pddl.errors import InputError
+from ..pddl.loader import load_macopp
+from ..planners import DEFAULT_PLANNER, PLANNERS, Limits
+from ..report.evaluate_run import run_evaluate
+from ..validate.conformant import read_plan
+from ..validate.joint import JointValidator
+from . import exits
+from .guard import guarded
+
+
+def _read_text(path: str) -> str:
+    try:
+        with open(path) as fh:
+            return fh.read()
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read: {exc.strerror}") from None
+
+
+@click.command()
+@click.argument("problem", type=click.Path(dir_okay=False))
+@click.argument("joint_plan", type=click.Path(dir_okay=False))
+@click.option("--robot-domain", type=click.Path(dir_okay=False))
+@click.option("--human-domain", type=click.Path(dir_okay=False))
+@click.option("--budget", "-L", type=int, default=None, help="L (default: the JSON's 'budget', else 15).")
+@guarded
+def validate(problem, joint_plan, robot_domain, human_domain, budget):
+    """Check a joint plan (the JSON 'solve --json' writes) against the four
+    validity conditions of macopp-format.md, with code independent of the search.
+
+    Exit codes: 0 valid, 1 invalid, 2 bad input.
+    """
+    try:
+        rec = json.loads(_read_text(joint_plan))
+        robot, human = list(rec["robot_plan"]), list(rec["human_plan"])
+    except (ValueError, KeyError, TypeError) as exc:
+        raise InputError(f"{joint_plan}: not a joint plan JSON with robot_plan and human_plan ({exc})") from None
+    budget = budget or rec.get("budget") or 15
+    model = load_macopp(problem, robot_domain, human_domain)
+    k = rec.get("k") if rec.get("k") is not None and rec.get("k") != len(robot) else None
+    v = JointValidator(model).validate(robot, human, rec.get("unassisted_cost"), budget, k)
+    if v.valid:
+        click.echo(f"valid: R {len(robot)} actions (|B| after each: {v.belief_sizes}), "
+                   f"H's plan cost {v.human_cost:g} < unassisted {rec.get('unassisted_cost')}")
+        sys.exit(exits.OK)
+    click.echo("invalid:")
+    for p in v.problems:
+        click.echo(f"  {p}")
+    sys.exit(exits.UNSOLVABLE)
+
+
+@click.command()
+@click.argument("problem", type=click.Path(dir_okay=False))
+@click.option("--robot-plan", "plan_file", required=True, type=click.Path(dir_okay=False),
+              help="R's actions, one a line ('(act a b)').")
+@click.option("--robot-domain", type=click.Path(dir_okay=False))
+@click.option("--human-domain", type=click.Path(dir_okay=False))
+@click.option("--planner", type=click.Choice(PLANNERS), default=DEFAULT_PLANNER, show_default=True)
+@click.option("--query-time-limit", type=float, default=60.0, show_default=True)
+@click.option("--budget", "-L", type=int, default=15, show_default=True)
+@click.option("--json", "as_json", is_flag=True)
+@guarded
+def evaluate(problem, plan_file, robot_domain, human_domain, planner, query_time_limit, budget, as_json):
+    """Replay R's plan: H's belief after each step, her best plan and cost from it.
+
+    Exit codes: 0 the joint plan is valid, 1 it is not, 2 bad input.
+    """
+    plan = read_plan(_read_text(plan_file))
+    out = run_evaluate(problem, plan, robot_domain, human_domain, planner, Limits(time_s=query_time_limit),
+                       budget=budget)
+    if as_json:
+        click.echo(json.dumps(out))
+    else:
+        click.echo(f"H's cost alone: {out['unassisted_cost']}")
+        for i, st in enumerate(out["steps"], 1):
+            click.echo(f"  {i:2d}. {st['action']}: H observes {st['observation']}; |B| = {st['belief_size']}; "
+                       f"H's best cost now {st['human_cost'] if st['human_cost'] is not None else st['human_status']}")
+            if st["learned"]:
+                click.echo("      H now knows " + " ".join(st["learned"]))
+        click.echo(f"H's plan (cost {out['human_cost']}): " + " ".join(out["human_plan"]))
+        click.echo("joint plan valid" if out["valid"] else "joint plan invalid: " + "; ".join(out["problems"]))
+    sys.exit(exits.OK if out["valid"] else exits.UNSOLVABLE)

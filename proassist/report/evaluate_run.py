@@ -1,0 +1,54 @@
+"""Replay a given R plan: H's belief after each step and her best plan from it."""
+
+from __future__ import annotations
+
+import math
+
+from ..belief.initial import InitialBelief
+from ..belief.update import ReplayError, learned, replay
+from ..ground.macopp import ground_macopp
+from ..pddl.errors import InputError
+from ..pddl.loader import load_macopp
+from ..planners import Limits, make_planner
+from ..validate.joint import JointValidator
+from .solve_run import _finite
+
+
+def run_evaluate(problem: str, robot_plan: list, robot_domain=None, human_domain=None,
+                 planner: str = "reference", limits: Limits = Limits(), max_belief: int = 1_000_000,
+                 budget: int = 15) -> dict:
+    model = load_macopp(problem, robot_domain, human_domain)
+    inst = ground_macopp(model)
+    b0 = InitialBelief(inst.human_init, max_belief).states()
+    try:
+        steps = replay(inst, b0, robot_plan)
+    except ReplayError as exc:
+        raise InputError(f"robot plan: {exc}") from None
+    out = {"robot_plan": robot_plan, "steps": []}
+    with make_planner(planner, inst.task, limits) as h:
+        alone = h.solve(b0)
+        out["unassisted_cost"] = _finite(alone.cost)
+        before = b0
+        for st in steps:
+            r = h.solve(st.belief)
+            out["steps"].append({
+                "action": st.action, "observation": st.observation, "belief_size": len(st.belief),
+                "learned": learned(before, st.belief, inst.task.fluents),
+                "human_status": r.status, "human_cost": _finite(r.cost) if r.solved else None,
+            })
+            before = st.belief
+        final = h.solve(before)
+    out["human_status"] = final.status
+    out["human_plan"] = list(final.plan)
+    out["human_cost"] = _finite(final.cost) if final.solved else None
+    if final.solved:
+        v = JointValidator(model, max_belief).validate(robot_plan, list(final.plan),
+                                                      _finite(alone.cost), budget)
+        out["valid"] = v.valid
+        out["problems"] = v.problems
+        if out["unassisted_cost"] is not None and out["human_cost"] is not None:
+            out["decrease_pct"] = round(100.0 * (alone.cost - final.cost) / alone.cost, 4) if alone.cost else 0.0
+    else:
+        out["valid"] = False
+        out["problems"] = [f"H has no conformant plan from her final belief ({final.status})"]
+    return out
