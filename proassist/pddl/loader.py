@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from . import ast
 from .errors import InputError, PDDLError
 from .parser import load_domain, load_problem
+from .sexpr import parse_file
 
 ROBOT_DOMAIN_FILE = "robot-domain.pddl"
 HUMAN_DOMAIN_FILE = "human-domain.pddl"
@@ -27,14 +28,22 @@ class MacoppModel:
     problem: ast.Problem
 
 
+def _macopp_sections(problem_path: str):
+    """The :human-init/:robot-goal section of a problem file, if it has one."""
+    exprs = parse_file(problem_path)
+    if exprs and isinstance(exprs[0], list):
+        for sec in exprs[0][2:]:
+            if isinstance(sec, list) and sec and sec[0] in (":human-init", ":robot-goal"):
+                return sec
+    return None
+
+
 def load_conformant(domain_path: str, problem_path: str) -> ConformantModel:
     domain = load_domain(domain_path)
-    problem = load_problem(problem_path, domain.vocab)
-    if problem.human_init is not None or problem.robot_goal is not None:
-        raise PDDLError(
-            "this is an MA-COPP problem (:human-init/:robot-goal); use 'proassist solve'", *problem.loc
-        )
-    return ConformantModel(domain, problem)
+    sec = _macopp_sections(problem_path)
+    if sec is not None:  # before the names are checked: the robot's would be missing
+        raise PDDLError(f"this is an MA-COPP problem ({sec[0]}); use 'proassist solve'", sec.file, sec.line, sec.col)
+    return ConformantModel(domain, load_problem(problem_path, domain.vocab))
 
 
 def find_domains(problem_path: str, robot: str | None, human: str | None) -> tuple:

@@ -31,7 +31,7 @@ class ReferencePlanner(ConformantPlanner):
     def _solve(self, start: frozenset) -> PlanResult:
         task, lim = self.task, self.limits
         deadline = time.perf_counter() + lim.time_s if lim.time_s else None
-        goal = task.goal
+        goal, mask = task.goal, self.mask
         h0 = self.h.belief(start)
         if h0 == INF:
             return PlanResult(UNSOLVABLE, stats={"expanded": 0}, message="goal unreachable from some state")
@@ -57,7 +57,7 @@ class ReferencePlanner(ConformantPlanner):
             for a in task.actions:
                 if not all(a.applicable(s) for s in b):
                     continue
-                nb = frozenset(a.apply(s) for s in b)
+                nb = frozenset(a.apply(s) & mask for s in b)  # stay projected (interface.py)
                 ng = gb + a.cost
                 if ng < g.get(nb, INF):
                     if deadline is not None and time.perf_counter() > deadline:

@@ -5,7 +5,8 @@ branch-and-bound on J.
 J = α·k + (1−α)·C_H ≥ α·k, so once a valid node with objective J* is known, a
 node with α·k ≥ J* can neither win itself nor lead to a winner (k only grows):
 it is neither evaluated nor expanded. A (state, belief) pair met again with no
-smaller k repeats a subtree already searched and is dropped. When the search
+smaller k repeats a subtree already searched and is dropped, and so is a child
+its parent dominates (Expander.dominated). When the search
 runs to the end, the best node found is optimal among all R plans with k < L.
 """
 
@@ -56,7 +57,7 @@ class ExactSearch:
                     if best_key is not None and p.alpha * child.k >= best_key[0]:
                         continue
                     key = (child.state, child.belief)
-                    if seen.get(key, float("inf")) <= child.k:
+                    if seen.get(key, float("inf")) <= child.k or Expander.dominated(child, node):
                         continue
                     seen[key] = child.k  # no child links: finished levels can be freed
                     nxt.append(child)

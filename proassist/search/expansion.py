@@ -32,3 +32,13 @@ class Expander:
     @staticmethod
     def same(a: Node, b: Node) -> bool:
         return a.state == b.state and a.belief == b.belief
+
+    @staticmethod
+    def dominated(child: Node, by: Node) -> bool:
+        """``child`` can do no better than ``by`` (same true state, no smaller k,
+        and H knows no more: a superset belief). Sound when the true state is in
+        ``by``'s belief: then every conformant plan of a belief works in the true
+        state, C_H only grows with the belief, and every belief update is monotone,
+        so each descendant of ``child`` is matched by one of ``by`` with smaller k."""
+        return (child.state == by.state and child.k >= by.k and by.state in by.belief
+                and by.belief <= child.belief)

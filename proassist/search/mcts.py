@@ -2,10 +2,11 @@
 
 Each iteration selects a node by UCT, expands one untried robot action (chosen
 with the seeded generator), evaluates the child when its depth is below L, and
-backs up reward − ε·cost. Children that change nothing (same true state and
-belief as their parent or an earlier sibling) are dropped: they only repeat a
-subtree at a higher k. A subtree with nothing left to expand is marked exhausted
-and skipped; when the whole tree is exhausted the search stops early.
+backs up reward − ε·cost. A child is dropped when the tree already holds a node
+with the same true state and belief at no larger k (a transposition: it would
+only repeat that subtree), or when its parent dominates it (Expander.dominated).
+A subtree with nothing left to expand is marked exhausted and skipped; when the
+whole tree is exhausted the search stops early.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ class UtilityTreeSearch:
         self.rng = random.Random(params.seed)
         self.progress = progress  # callable(iteration) or None
         self.iterations = 0
+        self.table: dict = {}  # (state, belief) -> smallest k in the tree
 
     def value(self, node: Node) -> float:
         """reward − ε·cost for an evaluated node (lines 14-21)."""
@@ -38,6 +40,7 @@ class UtilityTreeSearch:
 
     def run(self, root: Node) -> Node:
         p = self.params
+        self.table[(root.state, root.belief)] = root.k
         deadline = time.perf_counter() + p.time_limit if p.time_limit else None
         for it in range(1, p.iterations + 1):
             if root.exhausted or (deadline is not None and time.perf_counter() > deadline):
@@ -72,8 +75,10 @@ class UtilityTreeSearch:
         while untried:
             i = untried.pop(self.rng.randrange(len(untried)))
             child = self.expander.child(node, i)
-            if Expander.same(child, node) or any(Expander.same(child, c) for c in node.children.values()):
+            key = (child.state, child.belief)
+            if self.table.get(key, float("inf")) <= child.k or Expander.dominated(child, node):
                 continue
+            self.table[key] = child.k
             node.children[i] = child
             child.exhausted = not self._untried(child)  # a leaf: depth L-1, dead end or empty belief
             return child
