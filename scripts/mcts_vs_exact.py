@@ -17,9 +17,13 @@ import os
 import platform
 import sys
 
+import dataclasses
+import time
+
 from proassist.pddl.errors import InputError
-from proassist.report.solve_run import run_solve
+from proassist.report.solve_run import SolveSession, run_solve
 from proassist.search.params import SearchParams
+from proassist.search.secondary import best_node
 
 
 def main() -> int:
@@ -49,17 +53,18 @@ def main() -> int:
                 print(f"| {path} | {alpha} | error: {exc} |")
                 continue
             js, times, changed = [], [], set()
-            for seed in seeds:
-                base = None
-                for n in ns:
-                    r = run_solve(path, params=SearchParams(alpha=alpha, seed=seed, best_children=n,
-                                                            time_limit=args.mcts_time), **extra)
-                    if n == ns[0]:
-                        base = r["objective"]
-                        js.append(base)
-                        times.append(r["time_s"])
-                    elif r["objective"] != base:
-                        changed.add(n)
+            for seed in seeds:  # one tree per seed; n only changes the secondary search
+                params = SearchParams(alpha=alpha, seed=seed, time_limit=args.mcts_time)
+                t0 = time.perf_counter()
+                with SolveSession(path, **extra) as s:
+                    root = s.mcts(params).root
+                    found = {}
+                    for n in ns:
+                        best = best_node(root, dataclasses.replace(params, best_children=n))
+                        found[n] = None if best is None else params.objective(best.k, best.evaluation.human_cost)
+                times.append(time.perf_counter() - t0)
+                js.append(found[ns[0]])
+                changed |= {n for n in ns if found[n] != found[ns[0]]}
             ej = ex["objective"]
             gaps = [None if (j is None or ej is None) else round(j - ej, 4) for j in js]
             gap = "-" if ej is None else ("0" if all(g == 0 for g in gaps) else ", ".join(map(str, gaps)))

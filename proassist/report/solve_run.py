@@ -52,57 +52,89 @@ class ProblemDumper:
             fh.write(prob)
 
 
+class SolveSession:
+    """An instance loaded and ground once, H's unassisted optimum known, and a
+    planner open: searches can then run (and be re-examined) against it."""
+
+    def __init__(self, problem: str, robot_domain: str | None = None, human_domain: str | None = None,
+                 planner: str = "reference", limits: Limits = Limits(), max_belief: int = 1_000_000,
+                 dump_dir: str | None = None):
+        self.t0 = time.perf_counter()
+        self.planner_name = planner
+        self.model = load_macopp(problem, robot_domain, human_domain)
+        self.inst = ground_macopp(self.model)
+        self.b0 = InitialBelief(self.inst.human_init, max_belief).states()
+        self.warnings = []
+        if self.inst.init_state not in self.b0:
+            self.warnings.append("the true initial state is not in H's initial belief (H holds a wrong belief)")
+        self.planner = make_planner(planner, self.inst.task, limits)
+        self.alone = self.planner.solve(self.b0)
+        if self.alone.status not in (SOLVED, UNSOLVABLE):
+            self.planner.close()
+            raise PlannerLimit(f"H's unassisted problem: {self.alone.status} ({self.alone.message})")
+        self.unassisted = self.alone.cost if self.alone.solved else math.inf
+        dumper = ProblemDumper(dump_dir, self.model, self.inst) if dump_dir else None
+        self.evaluator = NodeEvaluator(self.inst, self.planner, self.unassisted, on_query=dumper)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.planner.close()
+
+    def root(self) -> Node:
+        return Node(self.inst.init_state, self.b0, 0, 0)
+
+    def expander(self, params: SearchParams) -> Expander:
+        return Expander(self.inst, params.budget, params.count_observable_only)
+
+    def mcts(self, params: SearchParams, progress=None) -> UtilityTreeSearch:
+        """Algorithm 1; the tree is ``search.root`` afterwards."""
+        search = UtilityTreeSearch(self.expander(params), self.evaluator, params, progress=progress)
+        search.root = search.run(self.root())
+        return search
+
+    def record(self, best: Node | None, params: SearchParams, search, exact: bool) -> dict:
+        """The solve --json record for ``best`` (validated independently)."""
+        h = self.planner
+        stats = {
+            "nodes": search.expander.generated,
+            "evaluations": self.evaluator.evaluations,
+            "planner_queries": h.queries,
+            "planner_cache_hits": h.cache_hits,
+            "planner_limits": self.evaluator.planner_limits,
+        }
+        rec = {
+            "status": "none", "reason": None, "robot_plan": [], "human_plan": list(self.alone.plan),
+            "unassisted_cost": _finite(self.unassisted), "human_cost": _finite(self.unassisted),
+            "decrease_pct": 0.0, "k": 0, "joint_length": len(self.alone.plan), "objective": None,
+            "alpha": params.alpha, "iterations": search.nodes if exact else search.iterations,
+            "time_s": None, "steps": [], "valid": False, "budget": params.budget,
+            "planner": self.planner_name, "search": "exact" if exact else "mcts", "seed": params.seed,
+            "stats": stats, "warnings": list(self.warnings),
+        }
+        if exact:
+            rec["certified"] = search.complete
+        if best is None:
+            rec["reason"] = _no_plan_reason(self.inst, self.unassisted, params, exact, search, self.evaluator)
+        else:
+            _fill_joint_plan(rec, self.model, self.inst, self.b0, best, self.unassisted, params)
+        rec["time_s"] = round(time.perf_counter() - self.t0, 6)
+        return rec
+
+
 def run_solve(problem: str, robot_domain: str | None = None, human_domain: str | None = None,
               planner: str = "reference", params: SearchParams = SearchParams(), exact: bool = False,
               limits: Limits = Limits(), max_belief: int = 1_000_000, dump_dir: str | None = None,
               progress=None) -> dict:
-    t0 = time.perf_counter()
-    model = load_macopp(problem, robot_domain, human_domain)
-    inst = ground_macopp(model)
-    b0 = InitialBelief(inst.human_init, max_belief).states()
-    warnings = []
-    if inst.init_state not in b0:
-        warnings.append("the true initial state is not in H's initial belief (H holds a wrong belief)")
-    with make_planner(planner, inst.task, limits) as h:
-        alone = h.solve(b0)
-        if alone.status not in (SOLVED, UNSOLVABLE):
-            raise PlannerLimit(f"H's unassisted problem: {alone.status} ({alone.message})")
-        unassisted = alone.cost if alone.solved else math.inf
-        dumper = ProblemDumper(dump_dir, model, inst) if dump_dir else None
-        evaluator = NodeEvaluator(inst, h, unassisted, on_query=dumper)
-        expander = Expander(inst, params.budget, params.count_observable_only)
-        root = Node(inst.init_state, b0, 0, 0)
+    with SolveSession(problem, robot_domain, human_domain, planner, limits, max_belief, dump_dir) as s:
         if exact:
-            search = ExactSearch(expander, evaluator, params, progress=progress)
-            best = search.run(root)
-            iterations = search.nodes
+            search = ExactSearch(s.expander(params), s.evaluator, params, progress=progress)
+            best = search.run(s.root())
         else:
-            search = UtilityTreeSearch(expander, evaluator, params, progress=progress)
-            best = best_node(search.run(root), params)
-            iterations = search.iterations
-        stats = {
-            "nodes": expander.generated,
-            "evaluations": evaluator.evaluations,
-            "planner_queries": h.queries,
-            "planner_cache_hits": h.cache_hits,
-            "planner_limits": evaluator.planner_limits,
-        }
-    record = {
-        "status": "none", "reason": None, "robot_plan": [], "human_plan": list(alone.plan),
-        "unassisted_cost": _finite(unassisted), "human_cost": _finite(unassisted), "decrease_pct": 0.0,
-        "k": 0, "joint_length": len(alone.plan), "objective": None, "alpha": params.alpha,
-        "iterations": iterations, "time_s": None, "steps": [], "valid": False,
-        "budget": params.budget, "planner": planner, "search": "exact" if exact else "mcts",
-        "seed": params.seed, "stats": stats, "warnings": warnings,
-    }
-    if exact:
-        record["certified"] = search.complete
-    if best is None:
-        record["reason"] = _no_plan_reason(inst, unassisted, params, exact, search, evaluator)
-    else:
-        _fill_joint_plan(record, model, inst, b0, best, unassisted, params)
-    record["time_s"] = round(time.perf_counter() - t0, 6)
-    return record
+            search = s.mcts(params, progress)
+            best = best_node(search.root, params)
+        return s.record(best, params, search, exact)
 
 
 def _fill_joint_plan(record, model, inst, b0, best: Node, unassisted, params) -> None:
