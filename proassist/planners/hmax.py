@@ -90,11 +90,16 @@ class HMax:
                 heapq.heappush(heap, (c, g))
 
     def belief(self, belief) -> float:
-        best = 0.0
-        for s in belief:
-            v = self(s)
-            if v > best:
-                best = v
-                if v == INF:
-                    break
-        return best
+        return max_over_belief(self, belief)
+
+
+def max_over_belief(h, belief) -> float:
+    """max over the belief's states of h(s); stops at the first infinite value."""
+    best = 0.0
+    for s in belief:
+        v = h(s)
+        if v > best:
+            best = v
+            if v == INF:
+                break
+    return best

@@ -12,7 +12,7 @@ from __future__ import annotations
 import heapq
 
 from ..ground.task import Task, holds
-from .hmax import INF, HMax
+from .hmax import INF, HMax, max_over_belief
 
 DEFAULT_CAP = 200_000
 
@@ -77,11 +77,4 @@ class HStar:
         return self.memo[s0]
 
     def belief(self, belief) -> float:
-        best = 0.0
-        for s in belief:
-            v = self(s)
-            if v > best:
-                best = v
-                if v == INF:
-                    break
-        return best
+        return max_over_belief(self, belief)
