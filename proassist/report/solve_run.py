@@ -20,6 +20,7 @@ from ..search.exact import ExactSearch
 from ..search.expansion import Expander
 from ..search.mcts import UtilityTreeSearch
 from ..search.params import SearchParams
+from ..search.polish import polish
 from ..search.secondary import best_node
 from ..search.tree import Node
 from ..validate.joint import JointValidator
@@ -134,6 +135,8 @@ def run_solve(problem: str, robot_domain: str | None = None, human_domain: str |
         else:
             search = s.mcts(params, progress)
             best = best_node(search.root, params)
+            if best is not None and params.polish:
+                best = polish(best, search.root, search.expander, s.evaluator, params)
         return s.record(best, params, search, exact)
 
 
@@ -169,7 +172,7 @@ def _no_plan_reason(inst, unassisted, params, exact, search, evaluator) -> str:
         if search.complete:
             return f"no robot plan with k < L = {params.budget} makes H's plan cheaper and valid (exhaustive search)"
         return f"no assistive plan found before the {search.stop_reason} (search incomplete)"
-    reasons = Counter(ev.reason for ev in evaluator.cache.values() if not ev.success)
+    reasons = Counter(ev.reason for ev in evaluator.cache.values() if not ev.valid)
     common = "; ".join(f"{r} ({n})" for r, n in reasons.most_common(3))
     return (f"no assistive node found in {search.iterations} iterations"
             + (f"; evaluated nodes failed because: {common}" if common else ""))

@@ -1,9 +1,10 @@
 """Evaluating a node: H's best response from its belief (lines 11-19 of Algorithm 1).
 
-Success needs: a conformant plan from the belief, cheaper than H's unassisted
-optimum (eq. 4), that reaches G_H when run from the true state (eq. 5), and R's
-side goal holding in the true state (a node without it cannot end a valid joint
-plan, so the search should not reward it). Evaluations are cached by (true
+Success (line 14) needs a conformant plan from the belief, cheaper than H's
+unassisted optimum (eq. 4), that reaches G_H when run from the true state (eq. 5).
+A success is also *valid* when R's side goal holds in the true state: only valid
+nodes can end a joint plan. The reward follows line 14, so help for H pays off in
+the tree even before R has done its own task. Evaluations are cached by (true
 state, projected belief): transposed nodes cost nothing.
 """
 
@@ -51,8 +52,8 @@ class NodeEvaluator:
             return Evaluation(False, r.cost, r.plan, "H's plan does not reach her goal in the true state")
         goal = self.inst.robot_goal
         if goal is not None and not holds(goal, state):
-            return Evaluation(False, r.cost, r.plan, "R's side goal does not hold")
-        return Evaluation(True, r.cost, r.plan)
+            return Evaluation(True, r.cost, r.plan, "R's side goal does not hold")
+        return Evaluation(True, r.cost, r.plan, valid=True)
 
     def reaches_goal(self, state: int, plan: tuple) -> bool:
         task = self.inst.task

@@ -48,7 +48,7 @@ class ExactSearch:
                 if node is not root and (bound is None or p.alpha * node.k < bound):
                     node.evaluation = self.evaluator.evaluate(node.state, node.belief)
                     ev = node.evaluation
-                    if ev.success:
+                    if ev.valid:
                         key = (p.objective(node.k, ev.human_cost), node.k, self.nodes)
                         if best_key is None or key < best_key:
                             best, best_key = node, key

@@ -86,11 +86,12 @@ class UtilityTreeSearch:
 
     @staticmethod
     def _backpropagate(node: Node, value: float) -> None:
+        valid = node.evaluation.valid
         while node is not None:
             node.visits += 1
             node.utility += value
-            if value > node.best_value:
-                node.best_value = value
+            if valid and value > node.best_valid:
+                node.best_valid = value
             node = node.parent
 
     def _mark_exhausted(self, node: Node) -> None:

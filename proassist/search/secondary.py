@@ -16,7 +16,7 @@ def best_node(root: Node, params: SearchParams) -> Node | None:
         node = stack.pop(0)
         order += 1
         ev = node.evaluation
-        if node is not root and ev is not None and ev.success:
+        if node is not root and ev is not None and ev.valid:
             key = (params.objective(node.k, ev.human_cost), node.k, order)
             if best_key is None or key < best_key:
                 best, best_key = node, key

@@ -38,13 +38,13 @@ def best_children(node: Node, n: int, eps: float, rank: str = "best") -> list:
     """The n best children (the secondary search's pruning): by utility, then visits.
 
     ``rank="mean"`` takes utility as the mean backed-up value (UCT's exploitation
-    term); ``"best"`` first takes the highest value backed up through the child,
-    the top score of single-player MCTS (Schadd et al. 2008): evaluations are
-    deterministic, so the best node below a child is what the child is worth, while
-    the mean also counts failures of unrelated descendants.
+    term); ``"best"`` first takes the highest value of a valid node at or below the
+    child, the top score of single-player MCTS (Schadd et al. 2008): evaluations are
+    deterministic, so the best valid node below a child is what the child is worth,
+    while the mean also counts failures of unrelated descendants.
     """
     if rank == "mean":
         key = lambda ch: (-utility(ch, eps), -ch.visits)
     else:
-        key = lambda ch: (-ch.best_value, -utility(ch, eps), -ch.visits)
+        key = lambda ch: (-ch.best_valid, -utility(ch, eps), -ch.visits)
     return sorted(node.children.values(), key=key)[:n]

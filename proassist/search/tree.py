@@ -7,12 +7,14 @@ from dataclasses import dataclass, field
 
 @dataclass
 class Evaluation:
-    """H's best response at a node and whether it makes the node a valid end of R's part."""
+    """H's best response at a node (Algorithm 1, line 14) and whether the node is
+    a valid end of R's part (also R's side goal)."""
 
-    success: bool  # plan exists, cheaper than unassisted, reaches G_H in the true state, side goal holds
+    success: bool  # plan exists, cheaper than unassisted, reaches G_H in the true state
     human_cost: float  # C_H of H's plan (inf without one)
     human_plan: tuple = ()
-    reason: str = ""  # why not a success
+    reason: str = ""  # why not a success (or, for a success, why not valid)
+    valid: bool = False  # success and R's side goal holds
 
 
 @dataclass(eq=False)
@@ -27,7 +29,7 @@ class Node:
     untried: list | None = None  # robot action indices not expanded yet (None: not computed)
     visits: int = 0
     utility: float = 0.0  # sum of backed-up values
-    best_value: float = float("-inf")  # the highest value backed up through this node
+    best_valid: float = float("-inf")  # the highest value of a valid node at or below this one
     evaluation: Evaluation | None = None
     exhausted: bool = False  # nothing below can be expanded any more
 
