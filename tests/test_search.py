@@ -185,3 +185,36 @@ def test_exact_search_matches_brute_force(toy2, alpha):
     r = solve(path, alpha=alpha, exact=True, budget=5)
     assert r["certified"]
     assert r["objective"] == pytest.approx(_brute_force_optimum(path, alpha, 4))
+
+
+def _session_search(path, **kw):
+    from proassist.report.solve_run import SolveSession
+
+    s = SolveSession(path)
+    return s, SearchParams(**kw)
+
+
+def test_guided_expansion_heads_for_the_side_goal(toy2):
+    from proassist.search.mcts import UtilityTreeSearch
+
+    s, params = _session_search(toy2(extra="(:robot-goal (robot-at a))"), iterations=1)
+    with s:
+        search = UtilityTreeSearch(s.expander(params), s.evaluator, params)
+        root = search.run(s.root())
+        (first,) = root.children.values()
+        assert s.inst.robot[first.action].name == "(move hall a)"  # h_max 0 to (robot-at a); the rest 1
+
+
+def test_polish_deletes_detours(toy2):
+    from proassist.search.polish import polish, replay_path
+
+    s, params = _session_search(toy2(), alpha=0.5)
+    with s:
+        names = {ra.name: i for i, ra in enumerate(s.inst.robot)}
+        detour = [names[a] for a in ("(move hall a)", "(move a hall)", "(announce-empty a)")]
+        exp, root = s.expander(params), s.root()
+        node = replay_path(exp, root, detour)
+        node.evaluation = s.evaluator.evaluate(node.state, node.belief)
+        assert node.evaluation.valid  # J = 0.5·3 + 0.5·2
+        better = polish(node, root, exp, s.evaluator, params)
+        assert [s.inst.robot[i].name for i in better.path()] == ["(announce-empty a)"]

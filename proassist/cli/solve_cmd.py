@@ -38,6 +38,8 @@ def search_options(fn):
                      help="Secondary search: rank children by the best value below them, or the mean."),
         click.option("--polish/--no-polish", default=D.polish, show_default=True,
                      help="Delete detours from MCTS's answer while J drops (greedy, revalidated)."),
+        click.option("--guided/--unguided", default=D.guided, show_default=True,
+                     help="Expand first the actions that bring R closest to its side goal (h_max)."),
         click.option("--alpha", type=float, default=D.alpha, show_default=True,
                      help="α in J = α·k + (1−α)·C_H (eq. 3)."),
         click.option("--seed", type=int, default=D.seed, show_default=True),
@@ -61,7 +63,7 @@ def params_from(opts: dict) -> SearchParams:
     return SearchParams(
         budget=opts["budget"], iterations=opts["iterations"], reward=opts["reward"],
         failure_cost=opts["failure_cost"], epsilon=opts["epsilon"], exploration=opts["exploration"],
-        best_children=opts["best_children"], ranking=opts["ranking"], polish=opts["polish"], alpha=opts["alpha"], seed=opts["seed"],
+        best_children=opts["best_children"], ranking=opts["ranking"], polish=opts["polish"], guided=opts["guided"], alpha=opts["alpha"], seed=opts["seed"],
         count_observable_only=opts["count_observable_only"], time_limit=opts["time_limit"],
     )
 

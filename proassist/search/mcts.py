@@ -19,6 +19,7 @@ from .expansion import Expander
 from .params import SearchParams
 from .selection import select_child
 from .tree import Node
+from .guidance import side_goal_distance
 
 
 class UtilityTreeSearch:
@@ -30,6 +31,7 @@ class UtilityTreeSearch:
         self.progress = progress  # callable(iteration) or None
         self.iterations = 0
         self.table: dict = {}  # (state, belief) -> smallest k in the tree
+        self.side_goal_h = side_goal_distance(expander.inst) if params.guided else None
 
     def value(self, node: Node) -> float:
         """reward − ε·cost for an evaluated node (lines 14-21)."""
@@ -70,10 +72,22 @@ class UtilityTreeSearch:
             node = nxt
         return node
 
+    def _pick(self, node: Node, untried: list) -> int:
+        """The untried action to expand: at random, or — with a side goal and
+        guided expansion — one whose true successor is closest to R's side goal."""
+        if self.side_goal_h is None:
+            return untried.pop(self.rng.randrange(len(untried)))
+        s = node.state
+        robot = self.expander.inst.robot
+        dist = [self.side_goal_h(robot[i].action.apply(s)) for i in untried]
+        best = min(dist)
+        ties = [j for j, d in enumerate(dist) if d == best]
+        return untried.pop(ties[self.rng.randrange(len(ties))])
+
     def _expand(self, node: Node) -> Node | None:
         untried = self._untried(node)
         while untried:
-            i = untried.pop(self.rng.randrange(len(untried)))
+            i = self._pick(node, untried)
             child = self.expander.child(node, i)
             key = (child.state, child.belief)
             if self.table.get(key, float("inf")) <= child.k or Expander.dominated(child, node):

@@ -24,6 +24,7 @@ class SearchParams:
     best_children: int = 1  # n: children kept per node for the secondary search
     ranking: str = "best"  # how the secondary search ranks children: "best" or "mean" (selection.py)
     polish: bool = True  # greedy action elimination on the answer (polish.py)
+    guided: bool = True  # expand towards R's side goal first (guidance.py)
     alpha: float = 0.5  # α: weight of k against C_H in J (eq. 3)
     seed: int = 0
     count_observable_only: bool = False  # k counts only steps H observes (the paper's footnote)
