@@ -20,21 +20,28 @@ from .guard import guarded
 @click.option("-o", "domain_opt", type=click.Path(dir_okay=False), help="Domain file (Conformant-FF style).")
 @click.option("-f", "problem_opt", type=click.Path(dir_okay=False), help="Problem file (Conformant-FF style).")
 @click.option("--planner", type=click.Choice(PLANNERS), default=DEFAULT_PLANNER, show_default=True)
+@click.option("--mode", type=click.Choice(("optimal", "satisficing")), default="optimal", show_default=True,
+              help="native planner: optimal costs (A*) or a fast plan (greedy, FF heuristic).")
+@click.option("--workers", type=int, default=1, show_default=True, help="native planner: worker processes.")
 @click.option("--time-limit", type=float, default=60.0, show_default=True, help="Seconds for the search.")
 @click.option("--max-expansions", type=int, default=None, help="Stop after this many expanded beliefs.")
 @click.option("--max-belief", type=int, default=1_000_000, show_default=True,
-              help="Refuse initial beliefs with more states.")
+              help="List at most this many initial states (reference planner, validator); the native "
+                   "planner takes larger beliefs as constraints, and its plan is then checked by its own "
+                   "exact check only.")
 @click.option("--json", "as_json", is_flag=True, help="One JSON object on stdout.")
 @click.option("--plan-out", type=click.Path(dir_okay=False), help="Also write the plan here, one action a line.")
 @guarded
-def conformant(files, domain_opt, problem_opt, planner, time_limit, max_expansions, max_belief, as_json, plan_out):
+def conformant(files, domain_opt, problem_opt, planner, mode, workers, time_limit, max_expansions, max_belief,
+               as_json, plan_out):
     """Find a conformant plan: DOMAIN PROBLEM, or -o DOMAIN -f PROBLEM.
 
     Exit codes: 0 plan, 1 unsolvable, 2 bad input, 3 limit reached.
     """
     domain, problem = _files(files, domain_opt, problem_opt)
     limits = Limits(time_s=time_limit, expansions=max_expansions)
-    rec = run_conformant(domain, problem, planner, limits, max_belief)
+    options = {"mode": mode, "workers": workers} if planner == "native" else {}
+    rec = run_conformant(domain, problem, planner, limits, max_belief, **options)
     if plan_out and rec["status"] == SOLVED:
         with open(plan_out, "w") as fh:
             fh.write("".join(a + "\n" for a in rec["plan"]))
@@ -63,7 +70,9 @@ def _files(files, domain_opt, problem_opt):
 def _print(rec: dict) -> None:
     if rec["status"] == SOLVED:
         n = len(rec["plan"])
-        click.echo(f"plan: {n} step{'s' if n != 1 else ''}, cost {rec['cost']:g} (validated on every state)")
+        checked = ("validated on every state" if rec.get("valid") else
+                   "checked by the native planner only: too many states for the validator")
+        click.echo(f"plan: {n} step{'s' if n != 1 else ''}, cost {rec['cost']:g} ({checked})")
         for i, a in enumerate(rec["plan"], 1):
             click.echo(f"  {i:3d}. {a}")
     elif rec["status"] == LIMIT:

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from .interface import FAILED, LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
 
-PLANNERS = ("reference",)
-DEFAULT_PLANNER = "reference"
+PLANNERS = ("reference", "native")
+DEFAULT_PLANNER = "native"
 
 
 def make_planner(name: str, task, limits: Limits = Limits(), **options) -> ConformantPlanner:
@@ -14,6 +14,10 @@ def make_planner(name: str, task, limits: Limits = Limits(), **options) -> Confo
         from .reference import ReferencePlanner
 
         return ReferencePlanner(task, limits)
+    if name == "native":
+        from .native import NativePlanner
+
+        return NativePlanner(task, limits, **options)
     raise ValueError(f"unknown planner {name!r}; choose one of {', '.join(PLANNERS)}")
 
 

@@ -88,6 +88,14 @@ class ConformantPlanner(ABC):
     def solve_many(self, beliefs: list) -> list:
         return [self.solve(b) for b in beliefs]
 
+    def solve_init(self, init) -> PlanResult:
+        """Plan from an initial belief given as an ``InitialBelief`` (constraints).
+
+        The default lists its states (BeliefTooLarge over its cap); planners that
+        can work from the constraints themselves override this.
+        """
+        return self.solve(init.states())
+
     @abstractmethod
     def _solve(self, belief: frozenset) -> PlanResult:
         """Plan from a projected belief."""

@@ -8,7 +8,7 @@ import time
 from ..belief.initial import InitialBelief
 from ..ground.conformant import ground_conformant
 from ..pddl.loader import load_conformant
-from ..planners import SOLVED, Limits, make_planner
+from ..planners import DEFAULT_PLANNER, SOLVED, Limits, make_planner
 from ..validate.conformant import validate_conformant
 
 
@@ -16,26 +16,30 @@ class InvalidPlanError(RuntimeError):
     """A planner returned a plan the validator rejects: a bug, never printed as a plan."""
 
 
-def run_conformant(domain_path: str, problem_path: str, planner: str = "reference",
+def run_conformant(domain_path: str, problem_path: str, planner: str = DEFAULT_PLANNER,
                    limits: Limits = Limits(), max_belief: int = 1_000_000, **planner_options) -> dict:
     t0 = time.perf_counter()
     model = load_conformant(domain_path, problem_path)
     ct = ground_conformant(model)
-    init = InitialBelief(ct.init, max_belief)
-    states = init.states()
+    init = InitialBelief(ct.init, max_belief)  # components only: B0 is listed where a planner needs it
     with make_planner(planner, ct.task, limits, **planner_options) as p:
-        result = p.solve(states)
+        result = p.solve_init(init)
     record = {
         "status": result.status,
         "plan": list(result.plan),
         "cost": result.cost if result.status == SOLVED else None,
-        "belief_size": len(states),
+        "belief_size": init.size,
         "time_s": round(time.perf_counter() - t0, 6),
         "planner": planner,
         "message": result.message,
         "stats": {k: v for k, v in result.stats.items() if k != "time_s"},
     }
-    if result.status == SOLVED:
+    if result.status == SOLVED and init.size > max_belief:
+        # too many states for the validator to list; the native planner's exact check passed
+        record["valid"] = None
+        record["message"] = (f"not validated independently: {init.size} states exceed --max-belief "
+                             f"{max_belief}; checked by the planner's own exact plan check")
+    elif result.status == SOLVED:
         verdict = validate_conformant(model.domain, model.problem, list(result.plan), max_belief)
         if not verdict.valid:
             raise InvalidPlanError(f"{planner} returned an invalid plan: {verdict.message}")

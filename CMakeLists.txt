@@ -1,0 +1,13 @@
+cmake_minimum_required(VERSION 3.15)
+project(proassist_planner LANGUAGES CXX)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+add_subdirectory(planner)
+# pip install (scikit-build-core): the binary goes inside the package.
+if(DEFINED SKBUILD_PLATLIB_DIR)
+  install(TARGETS proassist-planner RUNTIME DESTINATION ${SKBUILD_PLATLIB_DIR}/proassist/_bin)
+else()
+  install(TARGETS proassist-planner RUNTIME DESTINATION bin)
+endif()

@@ -1,0 +1,204 @@
+#include "plan_check.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace pa {
+
+long double BeliefInput::size(int W) const {
+    if (!product) return static_cast<long double>(states.size() / W);
+    long double n = 1;
+    for (const Component& c : comps) n *= c.count(W);
+    return n;
+}
+
+void BeliefInput::compose(const std::vector<int>& choice, Word* out, int W) const {
+    for (int i = 0; i < W; ++i) out[i] = base[i];
+    for (size_t c = 0; c < comps.size(); ++c) {
+        const Word* ch = comps[c].choices.data() + static_cast<size_t>(choice[c]) * W;
+        for (int i = 0; i < W; ++i) out[i] = (out[i] & ~comps[c].mask[i]) | ch[i];
+    }
+}
+
+namespace {
+
+// First failing check of the plan from s: step index, or plan.size() for the goal; -1 if none.
+long first_failure(const Task& task, const std::vector<int>& plan, const Word* s0, std::vector<Word>& a,
+                   std::vector<Word>& b, size_t last_step = static_cast<size_t>(-1)) {
+    int W = task.W;
+    std::copy(s0, s0 + W, a.begin());
+    for (size_t t = 0; t < plan.size(); ++t) {
+        const Action& act = task.actions[plan[t]];
+        if (!dnf_holds(act.pre, a.data(), W)) return static_cast<long>(t);
+        if (t >= last_step) return -1;
+        apply_action(act, a.data(), b.data(), W);
+        a.swap(b);
+    }
+    return dnf_holds(task.goal, a.data(), W) ? -1 : static_cast<long>(plan.size());
+}
+
+CheckResult check_listed(const Task& task, const Word* states, size_t n, const std::vector<int>& plan,
+                         size_t max_cex, const Deadline& deadline) {
+    CheckResult r;
+    int W = task.W;
+    std::vector<Word> a(W), b(W);
+    std::set<long> seen;  // one counterexample per failing step: diverse ones help most
+    for (size_t i = 0; i < n && r.counterexamples.size() < max_cex; ++i) {
+        if ((i & 1023) == 1023 && deadline.passed()) {
+            r.decided = false;
+            return r;
+        }
+        const Word* s = states + i * W;
+        long f = first_failure(task, plan, s, a, b);
+        if (f >= 0 && seen.insert(f).second) r.counterexamples.emplace_back(s, s + W);
+    }
+    if (r.counterexamples.empty()) {  // a repeated failing step only: take one
+        for (size_t i = 0; i < n; ++i) {
+            const Word* s = states + i * W;
+            if (first_failure(task, plan, s, a, b) >= 0) {
+                r.counterexamples.emplace_back(s, s + W);
+                break;
+            }
+        }
+    }
+    return r;
+}
+
+std::vector<Word> listed_product(const BeliefInput& belief, int W) {
+    std::vector<Word> out;
+    std::vector<int> choice(belief.comps.size(), 0);
+    std::vector<Word> s(W);
+    while (true) {
+        belief.compose(choice, s.data(), W);
+        out.insert(out.end(), s.begin(), s.end());
+        size_t c = 0;
+        for (; c < choice.size(); ++c) {
+            if (++choice[c] < belief.comps[c].count(W)) break;
+            choice[c] = 0;
+        }
+        if (c == choice.size()) return out;
+    }
+}
+
+CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, const std::vector<int>& plan,
+                               size_t max_cex, const Deadline& deadline) {
+    int W = task.W, n = task.nfluents;
+    // rel[p]: initial fluents p's current value depends on
+    std::vector<std::vector<Word>> rel(n, std::vector<Word>(W, 0));
+    for (int p = 0; p < n; ++p) rel[p][p >> 6] |= Word(1) << (p & 63);
+    std::map<std::vector<int>, size_t> group_of;  // component set -> group
+    std::vector<std::vector<int>> groups;
+    std::vector<size_t> group_last;  // last step a group's checks look at
+    auto add_check = [&](const std::vector<Term>& dnf, size_t step) {
+        std::vector<Word> dep(W, 0);
+        for (const Term& t : dnf)
+            for (int f : bits_of([&] {
+                     std::vector<Word> m(W);
+                     for (int i = 0; i < W; ++i) m[i] = t.pos[i] | t.neg[i];
+                     return m;
+                 }()))
+                for (int i = 0; i < W; ++i) dep[i] |= rel[f][i];
+        std::vector<int> comps;
+        for (size_t c = 0; c < belief.comps.size(); ++c)
+            for (int i = 0; i < W; ++i)
+                if (dep[i] & belief.comps[c].mask[i]) {
+                    comps.push_back(static_cast<int>(c));
+                    break;
+                }
+        auto it = group_of.find(comps);
+        if (it == group_of.end()) {
+            it = group_of.emplace(comps, groups.size()).first;
+            groups.push_back(comps);
+            group_last.push_back(step);
+        }
+        group_last[it->second] = std::max(group_last[it->second], step);
+    };
+    for (size_t t = 0; t < plan.size(); ++t) {
+        const Action& act = task.actions[plan[t]];
+        add_check(act.pre, t);
+        // new dependencies of the fluents a touches, all computed from the old ones
+        std::map<int, std::vector<Word>> updated;
+        std::map<int, int> uncond;  // fluent -> 2 added unconditionally, 1 deleted unconditionally
+        for (const Effect& e : act.effects) {
+            bool unconditional = true;
+            std::vector<Word> cdep(W, 0), touched(W);
+            for (int i = 0; i < W; ++i) {
+                unconditional = unconditional && !e.cpos[i] && !e.cneg[i];
+                touched[i] = e.add[i] | e.del[i];
+            }
+            std::vector<Word> cm(W);
+            for (int i = 0; i < W; ++i) cm[i] = e.cpos[i] | e.cneg[i];
+            for (int f : bits_of(cm))
+                for (int i = 0; i < W; ++i) cdep[i] |= rel[f][i];
+            for (int p : bits_of(touched)) {
+                auto& u = updated.try_emplace(p, std::vector<Word>(W, 0)).first->second;
+                for (int i = 0; i < W; ++i) u[i] |= cdep[i];
+                if (unconditional) {
+                    bool adds = test_bit(e.add.data(), p);
+                    int& k = uncond[p];
+                    k = std::max(k, adds ? 2 : 1);
+                }
+            }
+        }
+        for (auto& [p, u] : updated) {
+            int k = uncond.count(p) ? uncond[p] : 0;
+            if (k == 2) {
+                std::fill(rel[p].begin(), rel[p].end(), 0);  // constant true
+                continue;
+            }
+            if (k == 0)
+                for (int i = 0; i < W; ++i) u[i] |= rel[p][i];
+            // k == 1: p = A; only the adders' conditions matter, a superset is still sound
+            rel[p] = u;
+        }
+    }
+    add_check(task.goal, plan.size());
+
+    CheckResult r;
+    std::vector<Word> a(W), b(W), s(W);
+    for (size_t gi = 0; gi < groups.size() && r.counterexamples.size() < max_cex; ++gi) {
+        const std::vector<int>& cs = groups[gi];
+        long double combos = 1;
+        for (int c : cs) combos *= belief.comps[c].count(W);
+        if (combos > CHECK_BUDGET) {
+            r.decided = false;
+            return r;
+        }
+        std::vector<int> choice(belief.comps.size(), 0);
+        long k = 0;
+        while (true) {
+            if ((++k & 1023) == 0 && deadline.passed()) {
+                r.decided = false;
+                return r;
+            }
+            belief.compose(choice, s.data(), W);
+            if (first_failure(task, plan, s.data(), a, b, group_last[gi]) >= 0) {
+                r.counterexamples.push_back(s);
+                break;
+            }
+            size_t j = 0;
+            for (; j < cs.size(); ++j) {
+                if (++choice[cs[j]] < belief.comps[cs[j]].count(W)) break;
+                choice[cs[j]] = 0;
+            }
+            if (j == cs.size()) break;
+        }
+    }
+    return r;
+}
+
+}  // namespace
+
+CheckResult check_plan(const Task& task, const BeliefInput& belief, const std::vector<int>& plan,
+                       size_t max_cex, const Deadline& deadline) {
+    int W = task.W;
+    if (!belief.product) return check_listed(task, belief.states.data(), belief.states.size() / W, plan, max_cex, deadline);
+    if (belief.size(W) <= LIST_LIMIT) {
+        std::vector<Word> all = listed_product(belief, W);
+        return check_listed(task, all.data(), all.size() / W, plan, max_cex, deadline);
+    }
+    return check_by_relevance(task, belief, plan, max_cex, deadline);
+}
+
+}  // namespace pa

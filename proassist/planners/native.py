@@ -1,0 +1,157 @@
+"""The native conformant planner: ``proassist-planner`` (planner/, C++17) run as
+a pool of persistent worker processes, each loaded once with the task.
+
+Queries go out in the line protocol of docs/native-planner.md. Modes:
+``optimal`` (A* on max-over-states h_max: optimal costs, the default, so C_H is
+well defined) and ``satisficing`` (greedy search on FF relaxed plans). Results
+are cached by projected belief in this process (interface.py).
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import shutil
+import sysconfig
+import tempfile
+
+from ..belief.initial import InitialBelief
+from .interface import FAILED, LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
+from .pool import Pool, WorkerError, WorkerTimeout
+from .taskfile import hexmask, write_task
+
+BINARY = "proassist-planner"
+MODES = ("optimal", "satisficing")
+GRACE_S = 2.0  # the worker enforces the limit itself; the parent waits this much longer
+
+
+class PlannerNotBuilt(RuntimeError):
+    pass
+
+
+def planner_binary() -> str:
+    """The installed binary: $PROASSIST_PLANNER, else proassist/_bin (pip install puts it there)."""
+    env = os.environ.get("PROASSIST_PLANNER")
+    cands = [env] if env else []
+    here = pathlib.Path(__file__).resolve().parent.parent
+    cands += [here / "_bin" / BINARY, pathlib.Path(sysconfig.get_paths()["platlib"]) / "proassist" / "_bin" / BINARY]
+    for c in cands:
+        if c and os.access(c, os.X_OK):
+            return str(c)
+    found = shutil.which(BINARY)
+    if found:
+        return found
+    raise PlannerNotBuilt(f"{BINARY} not found (looked in {', '.join(map(str, cands))}); "
+                          "reinstall proassist with 'pip install .' to build it")
+
+
+def _limit_options(mode: str, lim: Limits) -> str:
+    parts = [f"mode={mode}", f"time={lim.time_s or 0:g}"]
+    if lim.expansions is not None:
+        parts.append(f"expansions={lim.expansions}")
+    if lim.max_beliefs is not None:
+        parts.append(f"beliefs={lim.max_beliefs}")
+    return " ".join(parts)
+
+
+def parse_result(line: str, names: list) -> PlanResult:
+    """One 'result ID STATUS key=value ...' line -> PlanResult (plan as action names)."""
+    words = line.split()
+    if len(words) < 3 or words[0] != "result":
+        return PlanResult(FAILED, message=f"unexpected planner output: {line[:200]}")
+    status = words[2]
+    fields = {}
+    for w in words[3:]:
+        k, _, v = w.partition("=")
+        fields[k] = v
+    if "message" in fields:
+        fields["message"] = line.split("message=", 1)[1]
+    stats = {k: int(fields[k]) for k in ("expanded", "generated", "iterations", "sample") if k in fields}
+    if "time" in fields:
+        stats["planner_time_s"] = float(fields["time"])
+    if status == SOLVED:
+        plan = tuple(names[int(i)] for i in fields.get("plan", "").split(",") if i)
+        return PlanResult(SOLVED, plan, float(fields["cost"]), stats)
+    if status in (UNSOLVABLE, LIMIT):
+        reason = fields.get("reason", "")
+        msg = f"{reason} limit" if status == LIMIT and reason else reason
+        return PlanResult(status, stats=stats, message=msg)
+    return PlanResult(FAILED, stats=stats, message=fields.get("message", fields.get("reason", "planner failed")))
+
+
+class NativePlanner(ConformantPlanner):
+    name = "native"
+
+    def __init__(self, task, limits: Limits = Limits(), mode: str = "optimal", workers: int | None = None):
+        if mode not in MODES:
+            raise ValueError(f"unknown mode {mode!r}; choose one of {', '.join(MODES)}")
+        super().__init__(task, limits)
+        self.mode = mode
+        self.optimal = mode == "optimal"
+        self._dir = tempfile.TemporaryDirectory(prefix="proassist-native-")
+        path = os.path.join(self._dir.name, "task.txt")
+        write_task(task, path)
+        self._names = [a.name for a in task.actions]
+        self._next_id = 0
+        self.pool = Pool(planner_binary(), path, workers or os.cpu_count() or 1)
+
+    # --- queries ------------------------------------------------------------------
+    def _query(self, body: str) -> tuple:
+        self._next_id += 1
+        text = f"query {self._next_id} {_limit_options(self.mode, self.limits)}\n{body}end\n"
+        timeout = (self.limits.time_s or 1e9) * 1.1 + GRACE_S
+        return text, timeout
+
+    def _answer(self, reply) -> PlanResult:
+        if isinstance(reply, WorkerTimeout):
+            return PlanResult(LIMIT, message="time limit (worker did not stop; restarted)")
+        if isinstance(reply, WorkerError):
+            return PlanResult(FAILED, message=f"planner worker failed: {reply} (restarted)")
+        return parse_result(reply, self._names)
+
+    @staticmethod
+    def _states_body(belief) -> str:
+        states = sorted(belief)
+        return f"states {len(states)}\n" + "".join(hexmask(s) + "\n" for s in states)
+
+    def _solve(self, belief: frozenset) -> PlanResult:
+        return self._answer(self.pool.run([self._query(self._states_body(belief))])[0])
+
+    def solve_many(self, beliefs: list) -> list:
+        """Answer in parallel over the pool; cached beliefs are not sent again."""
+        keys = [self.project(b) for b in beliefs]
+        todo = list(dict.fromkeys(k for k in keys if k not in self.cache))
+        replies = self.pool.run([self._query(self._states_body(k)) for k in todo])
+        fresh = {}
+        for k, reply in zip(todo, replies):
+            result = fresh[k] = self._answer(reply)
+            result.stats.setdefault("belief_size", len(k))
+            if result.status != FAILED:  # a crashed worker may do better next time
+                self.cache[k] = result
+        self.queries += len(keys)
+        self.cache_hits += len(keys) - len(todo)
+        return [fresh[k] if k in fresh else self.cache[k] for k in keys]
+
+    def solve_init(self, init: InitialBelief) -> PlanResult:
+        """Plan from the initial belief given as independent components; never listed here."""
+        m = self.mask
+        base = init.init.fixed & ~init._free_mask() & m
+        comps = []
+        for comp in init.components:
+            choices = sorted({c & m for c in comp})
+            if len(choices) == 1:
+                base |= choices[0]
+                continue
+            mask = 0
+            for c in choices:
+                mask |= c
+            comps.append((mask, choices))
+        lines = [f"product {len(comps)}", f"base {hexmask(base)}"]
+        lines += [f"comp {hexmask(mask)} {len(ch)} " + " ".join(map(hexmask, ch)) for mask, ch in comps]
+        result = self._answer(self.pool.run([self._query("\n".join(lines) + "\n")])[0])
+        result.stats.setdefault("belief_size", init.size)
+        return result
+
+    def close(self) -> None:
+        self.pool.close()
+        self._dir.cleanup()
