@@ -84,121 +84,203 @@ public:
         : task_(t), store_(s), eval_(e), mode_(m), lim_(l), deadline_(d), base_bytes_(base) {}
 
     Outcome run(const std::vector<int>& start) {
-        Outcome out;
-        BeliefValue v = value(start.data(), static_cast<int>(start.size()));
+        int n0 = static_cast<int>(start.size());
+        BeliefValue v = value(start.data(), n0);
         if (v.h == INF) return done(Status::Unsolvable, "dead-end");
-        int root = table_.insert(start.data(), static_cast<int>(start.size()),
-                                 hash_ids(start.data(), static_cast<int>(start.size())), -1, -1, 0);
-        push(root, v, false);
-        best_h_ = v.h;
+        int root = table_.insert(start.data(), n0, hash_ids(start.data(), n0), -1, -1, 0);
+        if (mode_ == Mode::Optimal) return astar(root, v);
+        Outcome o = enforced_hill_climbing(start, v);
+        if (o.status != Status::Unsolvable) return o;
+        return lazy_greedy(root, v);  // hill climbing hit a dead end or a plateau it cannot leave
+    }
+
+private:
+    // A*, eager evaluation, reopening on cheaper paths.
+    Outcome astar(int root, BeliefValue v) {
+        push(open_, root, v.h + 0, v.h);
         std::vector<int> succ;
-        std::vector<char> preferred(task_.actions.size(), 0);
-        while (true) {
-            int node;
-            double g_pushed;
-            if (!pop(node, g_pushed)) return done(Status::Unsolvable, "exhausted");
-            Node nd = table_.nodes[node];
-            if (mode_ == Mode::Optimal && g_pushed > nd.g) continue;  // stale
-            if (closed_.size() <= static_cast<size_t>(node)) closed_.resize(node + 1, 0);
-            if (mode_ == Mode::Satisficing && closed_[node]) continue;
-            closed_[node] = 1;
+        while (!open_.empty()) {
+            Entry e = open_.top();
+            open_.pop();
+            int node = e.node;
+            if (e.g > table_.nodes[node].g) continue;  // stale
             if (is_goal(node)) return solution(node);
-            if (lim_.expansions >= 0 && expanded_ >= lim_.expansions) return done(Status::Limit, "expansions");
+            if (Outcome o; over_limit(o)) return o;
             ++expanded_;
-            std::vector<int> helpful;
-            if (mode_ == Mode::Satisficing) {
-                helpful = eval_.helpful(table_.ids(node), nd.len);
-                for (int a : helpful) preferred[a] = 1;
-            }
             for (int a = 0; a < static_cast<int>(task_.actions.size()); ++a) {
                 if (!successor(node, a, succ)) continue;
                 ++generated_;
                 if ((generated_ & 15) == 0 && deadline_.passed()) return done(Status::Limit, "time");
-                const Node& cur = table_.nodes[node];
-                double g = cur.g + task_.actions[a].cost;
-                uint64_t h = hash_ids(succ.data(), static_cast<int>(succ.size()));
-                int k = table_.find(succ.data(), static_cast<int>(succ.size()), h);
-                if (k >= 0) {
-                    if (mode_ == Mode::Satisficing || g >= table_.nodes[k].g) continue;
-                    table_.nodes[k].g = g;  // cheaper path: reopen
+                double g = table_.nodes[node].g + task_.actions[a].cost;
+                int n = static_cast<int>(succ.size());
+                uint64_t h = hash_ids(succ.data(), n);
+                int k = table_.find(succ.data(), n, h);
+                if (k >= 0 && g >= table_.nodes[k].g) continue;
+                BeliefValue bv = value(succ.data(), n);
+                if (bv.h == INF) continue;
+                if (k >= 0) {  // cheaper path: reopen
+                    table_.nodes[k].g = g;
                     table_.nodes[k].parent = node;
                     table_.nodes[k].action = a;
-                    push(k, value(table_.ids(k), table_.nodes[k].len), false);
-                    continue;
+                } else {
+                    k = table_.insert(succ.data(), n, h, node, a, g);
                 }
-                BeliefValue bv = value(succ.data(), static_cast<int>(succ.size()));
-                if (bv.h == INF) continue;
-                k = table_.insert(succ.data(), static_cast<int>(succ.size()), h, node, a, g);
-                push(k, bv, preferred[a]);
-                if (mode_ == Mode::Satisficing && bv.h < best_h_) {
-                    best_h_ = bv.h;
-                    boost_ += 1000;
-                }
-                if (lim_.beliefs >= 0 && static_cast<long>(table_.nodes.size()) > lim_.beliefs)
-                    return done(Status::Limit, "beliefs");
-                if (lim_.memory_mb >= 0 && (generated_ & 255) == 0 &&
-                    static_cast<long>((bytes() >> 20)) > lim_.memory_mb)
-                    return done(Status::Limit, "memory");
+                push(open_, k, g + bv.h, bv.h);
+            }
+        }
+        return done(Status::Unsolvable, "exhausted");
+    }
+
+    // Greedy best-first with lazy evaluation: a belief is evaluated when it is
+    // taken from an open list, its successors enter with its value; helpful
+    // successors also enter the preferred list, which is taken from alternately
+    // and 1000 times in a row after each new best value.
+    Outcome lazy_greedy(int root, BeliefValue v) {
+        push(open_, root, v.h, v.tie);
+        std::vector<int> succ;
+        std::vector<char> preferred(task_.actions.size(), 0);
+        std::vector<char> closed;
+        double best = INF;
+        long boost = 0, turn = 0;
+        while (!open_.empty() || !pref_.empty()) {
+            Open* q = &open_;
+            if (!pref_.empty() && (boost > 0 || (++turn & 1) == 0 || open_.empty())) q = &pref_;
+            if (boost > 0 && q == &pref_) --boost;
+            int node = q->top().node;
+            q->pop();
+            if (closed.size() <= static_cast<size_t>(node)) closed.resize(node + 1, 0);
+            if (closed[node]) continue;
+            closed[node] = 1;
+            const int* ids = table_.ids(node);
+            int len = table_.nodes[node].len;
+            std::vector<int> helpful;
+            BeliefValue bv = value(ids, len, &helpful);
+            if (bv.h == INF) continue;
+            if (is_goal(node)) return solution(node);
+            if (Outcome o; over_limit(o)) return o;
+            if (bv.h < best) {
+                best = bv.h;
+                boost += 1000;
+            }
+            ++expanded_;
+            for (int a : helpful) preferred[a] = 1;
+            // helpful actions first, so they win ties
+            std::vector<int> order(helpful);
+            for (int a = 0; a < static_cast<int>(task_.actions.size()); ++a)
+                if (!preferred[a]) order.push_back(a);
+            for (int a : order) {
+                if (!successor(node, a, succ)) continue;
+                ++generated_;
+                if ((generated_ & 15) == 0 && deadline_.passed()) return done(Status::Limit, "time");
+                int n = static_cast<int>(succ.size());
+                uint64_t h = hash_ids(succ.data(), n);
+                if (table_.find(succ.data(), n, h) >= 0) continue;
+                int k = table_.insert(succ.data(), n, h, node, a, table_.nodes[node].g + task_.actions[a].cost);
+                push(open_, k, bv.h, bv.tie);
+                if (preferred[a]) push(pref_, k, bv.h, bv.tie);
             }
             for (int a : helpful) preferred[a] = 0;
         }
+        return done(Status::Unsolvable, "exhausted");
     }
 
-private:
-    size_t bytes() const { return base_bytes_ + table_.bytes() + store_.bytes() + eval_.bytes(); }
-
-    BeliefValue value(const int* ids, int n) {
-        return mode_ == Mode::Optimal ? eval_.optimal(ids, n) : eval_.satisficing(ids, n);
-    }
-
-    void push(int node, const BeliefValue& v, bool preferred) {
-        const Node& nd = table_.nodes[node];
-        long t = ++tie_;
-        if (mode_ == Mode::Optimal) {
-            open_.push({nd.g + v.h, v.h, t, node, nd.g});
-        } else {
-            open_.push({v.h, v.tie, t, node, nd.g});
-            if (preferred) pref_.push({v.h, v.tie, t, node, nd.g});
-        }
-    }
-
-    bool pop(int& node, double& g) {
-        Open* q = &open_;
-        if (mode_ == Mode::Satisficing && !pref_.empty()) {
-            if (boost_ > 0) {
-                --boost_;
-                q = &pref_;
-            } else if ((++turn_ & 1) == 0) {
-                q = &pref_;
+    // Enforced hill-climbing on helpful actions (as in FF and Conformant-FF):
+    // breadth-first from the current belief until a strictly better one, commit
+    // to it, repeat. Unsolvable here only means "fall back to best-first".
+    Outcome enforced_hill_climbing(const std::vector<int>& start, BeliefValue v) {
+        std::vector<int> cur = start, succ, plan;
+        std::vector<int> cur_helpful;
+        value(cur.data(), static_cast<int>(cur.size()), &cur_helpful);
+        double cost = 0;
+        while (true) {
+            std::vector<std::vector<int>> helpful_of{cur_helpful};
+            BeliefTable local;
+            int root = local.insert(cur.data(), static_cast<int>(cur.size()),
+                                    hash_ids(cur.data(), static_cast<int>(cur.size())), -1, -1, 0);
+            if (all_goal(local.ids(root), local.nodes[root].len)) {
+                Outcome o = done(Status::Solved, "");
+                o.plan = plan;
+                o.cost = cost;
+                return o;
             }
+            int found = -1;
+            for (size_t next = 0; next < local.nodes.size() && found < 0; ++next) {
+                int node = static_cast<int>(next);
+                if (Outcome o; over_limit(o)) return o;
+                ++expanded_;
+                std::vector<int> helpful = std::move(helpful_of[node]);
+                for (int a : helpful) {
+                    if (!successor(local, node, a, succ)) continue;
+                    ++generated_;
+                    if ((generated_ & 15) == 0 && deadline_.passed()) return done(Status::Limit, "time");
+                    int n = static_cast<int>(succ.size());
+                    uint64_t h = hash_ids(succ.data(), n);
+                    if (local.find(succ.data(), n, h) >= 0) continue;
+                    std::vector<int> child_helpful;
+                    BeliefValue bv = value(succ.data(), n, &child_helpful);
+                    if (bv.h == INF) continue;
+                    int k = local.insert(succ.data(), n, h, node, a, local.nodes[node].g + task_.actions[a].cost);
+                    helpful_of.push_back(std::move(child_helpful));
+                    if (bv.h < v.h || (bv.h == v.h && bv.tie < v.tie)) {
+                        v = bv;
+                        found = k;
+                        cur_helpful = std::move(helpful_of[k]);
+                        break;
+                    }
+                }
+            }
+            if (found < 0) return done(Status::Unsolvable, "plateau");
+            std::vector<int> step;
+            for (int k = found; local.nodes[k].parent >= 0; k = local.nodes[k].parent)
+                step.push_back(local.nodes[k].action);
+            plan.insert(plan.end(), step.rbegin(), step.rend());
+            cost += local.nodes[found].g;
+            cur.assign(local.ids(found), local.ids(found) + local.nodes[found].len);
         }
-        if (q->empty()) q = q == &open_ ? &pref_ : &open_;
-        if (q->empty()) return false;
-        node = q->top().node;
-        g = q->top().g;
-        q->pop();
-        return true;
     }
 
-    bool is_goal(int node) {
-        const int* ids = table_.ids(node);
-        for (int i = 0; i < table_.nodes[node].len; ++i)
+    bool all_goal(const int* ids, int n) {
+        for (int i = 0; i < n; ++i)
             if (!eval_.goal(ids[i])) return false;
         return true;
     }
 
+    bool over_limit(Outcome& o) {
+        if (lim_.expansions >= 0 && expanded_ >= lim_.expansions) o = done(Status::Limit, "expansions");
+        else if (deadline_.passed()) o = done(Status::Limit, "time");
+        else if (lim_.beliefs >= 0 && static_cast<long>(table_.nodes.size()) > lim_.beliefs)
+            o = done(Status::Limit, "beliefs");
+        else if (lim_.memory_mb >= 0 && static_cast<long>(bytes() >> 20) > lim_.memory_mb)
+            o = done(Status::Limit, "memory");
+        else return false;
+        return true;
+    }
+
+    size_t bytes() const { return base_bytes_ + table_.bytes() + store_.bytes() + eval_.bytes(); }
+
+    BeliefValue value(const int* ids, int n, std::vector<int>* helpful = nullptr) {
+        return mode_ == Mode::Optimal ? eval_.optimal(ids, n) : eval_.satisficing(ids, n, helpful);
+    }
+
+    void push(Open& q, int node, double key1, double key2) {
+        q.push({key1, key2, ++tie_, node, table_.nodes[node].g});
+    }
+
+    bool is_goal(int node) { return all_goal(table_.ids(node), table_.nodes[node].len); }
+
     // The successor belief of node under a, or false when a is not applicable.
-    bool successor(int node, int a, std::vector<int>& out) {
+    bool successor(int node, int a, std::vector<int>& out) { return successor(table_, node, a, out); }
+    bool successor(const BeliefTable& table, int node, int a, std::vector<int>& out) {
         const Action& act = task_.actions[a];
-        int n = table_.nodes[node].len;
+        int n = table.nodes[node].len;
         int W = task_.W;
-        const int* ids = table_.ids(node);
+        const int* ids = table.ids(node);
         for (int i = 0; i < n; ++i)
             if (!dnf_holds(act.pre, store_.get(ids[i]), W)) return false;
         out.resize(n);
         buf_.resize(W);
         for (int i = 0; i < n; ++i) {
-            apply_action(act, store_.get(table_.ids(node)[i]), buf_.data(), W);
+            apply_action(act, store_.get(ids[i]), buf_.data(), W);
             out[i] = store_.intern(buf_.data());  // may move the store, never the table
         }
         std::sort(out.begin(), out.end());
@@ -233,10 +315,8 @@ private:
     size_t base_bytes_;
     BeliefTable table_;
     Open open_, pref_;
-    std::vector<char> closed_;
     std::vector<Word> buf_;
-    long tie_ = 0, expanded_ = 0, generated_ = 0, boost_ = 0, turn_ = 0;
-    double best_h_ = INF;
+    long tie_ = 0, expanded_ = 0, generated_ = 0;
 };
 
 }  // namespace

@@ -1,12 +1,12 @@
-// Per-state heuristic values, cached by state id for the worker's lifetime
-// (MCTS beliefs share most of their states), and belief-level aggregates:
-// optimal mode uses max over states of h_max (admissible, as a conformant plan
-// is a plan from each state); satisficing mode the cost of the union of the
-// states' FF relaxed plans, tie-broken by their sum, with the union of their
-// helpful actions.
+// Heuristic values of beliefs. Optimal mode: max over states of h_max
+// (admissible, as a conformant plan is a plan from each state), per-state
+// values cached by state id for the worker's lifetime (MCTS beliefs share most
+// of their states). Satisficing mode: FF on the joint relaxation of the
+// belief's states (joint_relaxed.hpp), with its helpful actions.
 #pragma once
 #include <vector>
 
+#include "joint_relaxed.hpp"
 #include "relaxed.hpp"
 #include "states.hpp"
 
@@ -22,28 +22,19 @@ public:
     Evaluator(const Task& t, StateStore& store);
     bool goal(int id);
     double hmax(int id);
-    const RelaxedPlan& ff(int id);
     BeliefValue optimal(const int* ids, int n);
-    BeliefValue satisficing(const int* ids, int n);
-    // Sorted union of the helpful actions of the states.
-    std::vector<int> helpful(const int* ids, int n);
-    size_t bytes() const { return bytes_; }
-    void clear();
+    // helpful (if given): sorted actions applicable in the belief that start the relaxed plan
+    BeliefValue satisficing(const int* ids, int n, std::vector<int>* helpful);
+    size_t bytes() const { return hmax_.capacity() * sizeof(double) + goal_.capacity(); }
 
 private:
     void grow();
-    void next_generation();
     const Task& task_;
     StateStore& store_;
     Relaxation relax_;
+    JointRelaxation joint_;
     std::vector<signed char> goal_;  // -1 unknown
     std::vector<double> hmax_;       // NaN unknown
-    std::vector<int> ff_index_;      // -1 unknown
-    std::vector<RelaxedPlan> plans_;
-    std::vector<int> op_mark_;  // generation marks for unions
-    std::vector<int> action_mark_;
-    int gen_ = 0;
-    size_t bytes_ = 0;
 };
 
 }  // namespace pa

@@ -53,14 +53,15 @@ CheckResult check_listed(const Task& task, const Word* states, size_t n, const s
         long f = first_failure(task, plan, s, a, b);
         if (f >= 0 && seen.insert(f).second) r.counterexamples.emplace_back(s, s + W);
     }
-    if (r.counterexamples.empty()) {  // a repeated failing step only: take one
-        for (size_t i = 0; i < n; ++i) {
-            const Word* s = states + i * W;
-            if (first_failure(task, plan, s, a, b) >= 0) {
-                r.counterexamples.emplace_back(s, s + W);
-                break;
-            }
-        }
+    // then fill up with further failing states, in belief order
+    size_t distinct = r.counterexamples.size();
+    for (size_t i = 0; i < n && r.counterexamples.size() < max_cex; ++i) {
+        const Word* s = states + i * W;
+        if (first_failure(task, plan, s, a, b) < 0) continue;
+        bool taken = false;
+        for (size_t j = 0; j < distinct && !taken; ++j)
+            taken = std::equal(s, s + W, r.counterexamples[j].begin());
+        if (!taken) r.counterexamples.emplace_back(s, s + W);
     }
     return r;
 }
@@ -90,15 +91,10 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
     std::map<std::vector<int>, size_t> group_of;  // component set -> group
     std::vector<std::vector<int>> groups;
     std::vector<size_t> group_last;  // last step a group's checks look at
-    auto add_check = [&](const std::vector<Term>& dnf, size_t step) {
+    auto add_check = [&](const std::vector<Word>& fluents, size_t step) {
         std::vector<Word> dep(W, 0);
-        for (const Term& t : dnf)
-            for (int f : bits_of([&] {
-                     std::vector<Word> m(W);
-                     for (int i = 0; i < W; ++i) m[i] = t.pos[i] | t.neg[i];
-                     return m;
-                 }()))
-                for (int i = 0; i < W; ++i) dep[i] |= rel[f][i];
+        for (int f : bits_of(fluents))
+            for (int i = 0; i < W; ++i) dep[i] |= rel[f][i];
         std::vector<int> comps;
         for (size_t c = 0; c < belief.comps.size(); ++c)
             for (int i = 0; i < W; ++i)
@@ -114,9 +110,21 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
         }
         group_last[it->second] = std::max(group_last[it->second], step);
     };
+    // A conjunction is checked literal by literal; a disjunction as a whole.
+    auto add_checks = [&](const std::vector<Term>& dnf, size_t step) {
+        std::vector<Word> all(W, 0);
+        for (const Term& t : dnf)
+            for (int i = 0; i < W; ++i) all[i] |= t.pos[i] | t.neg[i];
+        if (dnf.size() != 1) return add_check(all, step);
+        for (int f : bits_of(all)) {
+            std::vector<Word> one(W, 0);
+            one[f >> 6] |= Word(1) << (f & 63);
+            add_check(one, step);
+        }
+    };
     for (size_t t = 0; t < plan.size(); ++t) {
         const Action& act = task.actions[plan[t]];
-        add_check(act.pre, t);
+        add_checks(act.pre, t);
         // new dependencies of the fluents a touches, all computed from the old ones
         std::map<int, std::vector<Word>> updated;
         std::map<int, int> uncond;  // fluent -> 2 added unconditionally, 1 deleted unconditionally
@@ -153,7 +161,7 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
             rel[p] = u;
         }
     }
-    add_check(task.goal, plan.size());
+    add_checks(task.goal, plan.size());
 
     CheckResult r;
     std::vector<Word> a(W), b(W), s(W);

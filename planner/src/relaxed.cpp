@@ -29,19 +29,15 @@ Relaxation::Relaxation(const Task& t) : task_(t) {
     }
     for (const Term& g : t.goal) goal_terms_.push_back(bits_of(g.pos));
     cost_.assign(n, INF);
-    supporter_.assign(n, -1);
-    marked_fluent_.assign(n, 0);
     op_acc_.assign(ops_.size(), 0);
     remaining_.assign(ops_.size(), 0);
-    marked_op_.assign(ops_.size(), 0);
 }
 
-void Relaxation::explore(const Word* s, bool additive) {
+void Relaxation::explore(const Word* s) {
     int n = task_.nfluents;
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> q;
     for (int f = 0; f < n; ++f) {
-        supporter_[f] = -1;
         if (test_bit(s, f)) {
             cost_[f] = 0;
             q.push({0.0, f});
@@ -59,7 +55,6 @@ void Relaxation::explore(const Word* s, bool additive) {
         for (int f : op.add)
             if (c < cost_[f]) {
                 cost_[f] = c;
-                supporter_[f] = o;
                 q.push({c, f});
             }
     };
@@ -69,14 +64,14 @@ void Relaxation::explore(const Word* s, bool additive) {
         q.pop();
         if (c > cost_[f]) continue;
         for (int o : pre_of_[f]) {
-            op_acc_[o] = additive ? op_acc_[o] + c : std::max(op_acc_[o], c);
+            op_acc_[o] = std::max(op_acc_[o], c);
             if (--remaining_[o] == 0) fire(o);
         }
     }
 }
 
 double Relaxation::hmax(const Word* s) {
-    explore(s, false);
+    explore(s);
     double best = INF;
     for (const auto& term : goal_terms_) {
         double v = 0;
@@ -84,49 +79,6 @@ double Relaxation::hmax(const Word* s) {
         best = std::min(best, v);
     }
     return best;
-}
-
-RelaxedPlan Relaxation::ff(const Word* s) {
-    explore(s, true);
-    RelaxedPlan rp;
-    int best = -1;
-    double best_v = INF;
-    for (size_t i = 0; i < goal_terms_.size(); ++i) {
-        double v = 0;
-        for (int f : goal_terms_[i]) v += cost_[f];
-        if (v < best_v) {
-            best_v = v;
-            best = static_cast<int>(i);
-        }
-    }
-    if (best < 0) return rp;  // dead end
-    std::vector<int> stack(goal_terms_[best].begin(), goal_terms_[best].end());
-    std::vector<int> touched;
-    rp.cost = 0;
-    while (!stack.empty()) {
-        int f = stack.back();
-        stack.pop_back();
-        if (marked_fluent_[f]) continue;
-        marked_fluent_[f] = 1;
-        touched.push_back(f);
-        int o = supporter_[f];
-        if (o < 0 || marked_op_[o]) continue;  // true in s, or already planned
-        marked_op_[o] = 1;
-        rp.ops.push_back(o);
-        rp.cost += ops_[o].cost;
-        bool starts_here = true;
-        for (int p : ops_[o].pre) {
-            starts_here = starts_here && test_bit(s, p);
-            stack.push_back(p);
-        }
-        if (starts_here) rp.helpful.push_back(ops_[o].action);
-    }
-    for (int f : touched) marked_fluent_[f] = 0;
-    for (int o : rp.ops) marked_op_[o] = 0;
-    std::sort(rp.ops.begin(), rp.ops.end());
-    std::sort(rp.helpful.begin(), rp.helpful.end());
-    rp.helpful.erase(std::unique(rp.helpful.begin(), rp.helpful.end()), rp.helpful.end());
-    return rp;
 }
 
 }  // namespace pa

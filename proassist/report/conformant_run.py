@@ -17,7 +17,8 @@ class InvalidPlanError(RuntimeError):
 
 
 def run_conformant(domain_path: str, problem_path: str, planner: str = DEFAULT_PLANNER,
-                   limits: Limits = Limits(), max_belief: int = 1_000_000, **planner_options) -> dict:
+                   limits: Limits = Limits(), max_belief: int = 1_000_000, validate: bool = True,
+                   **planner_options) -> dict:
     t0 = time.perf_counter()
     model = load_conformant(domain_path, problem_path)
     ct = ground_conformant(model)
@@ -34,7 +35,9 @@ def run_conformant(domain_path: str, problem_path: str, planner: str = DEFAULT_P
         "message": result.message,
         "stats": {k: v for k, v in result.stats.items() if k != "time_s"},
     }
-    if result.status == SOLVED and init.size > max_belief:
+    if result.status == SOLVED and not validate:  # the caller validates separately (benchmarks)
+        record["valid"] = None
+    elif result.status == SOLVED and init.size > max_belief:
         # too many states for the validator to list; the native planner's exact check passed
         record["valid"] = None
         record["message"] = (f"not validated independently: {init.size} states exceed --max-belief "

@@ -1,0 +1,49 @@
+// The delete relaxation of the conformant task over a set of states, taken
+// together: fluent p in state s is its own fact p@s; an action is reachable
+// when its precondition is reachable in every state (as it must hold in every
+// state of the belief), and its conditional effect e then adds e's adds in
+// state s once e's condition is reachable in s. FF's relaxed plan (Hoffmann &
+// Nebel 2001) on h_add supporters in this relaxation counts an effect used for
+// many states once, which is what makes shared actions cheap; its helpful
+// actions are those applicable in the belief that start it.
+#pragma once
+#include <vector>
+
+#include "relaxed.hpp"
+#include "states.hpp"
+
+namespace pa {
+
+struct JointValue {
+    double h = INF;    // cost of the distinct effects of the relaxed plan
+    double tie = INF;  // relaxed plan size counting each state's use
+    std::vector<int> helpful;
+};
+
+class JointRelaxation {
+public:
+    explicit JointRelaxation(const Task& t);
+    JointValue ff(const StateStore& store, const int* ids, int k);
+
+private:
+    struct Op {  // one action with one precondition term
+        int action;
+        std::vector<int> pre;
+        std::vector<int> units;
+    };
+    struct Unit {  // one conditional effect of an op, with adds
+        int op;
+        std::vector<int> cond, add;
+    };
+    const Task& task_;
+    std::vector<Op> ops_;
+    std::vector<Unit> units_;
+    std::vector<std::vector<int>> op_pre_of_, unit_cond_of_;  // fluent -> ops / units
+    std::vector<std::vector<int>> goal_terms_;
+    // scratch, sized per call: index = fluent * k + state, unit * k + state
+    std::vector<double> fact_cost_, op_acc_, unit_acc_;
+    std::vector<int> fact_sup_, op_left_, unit_left_;
+    std::vector<char> fact_mark_, unit_used_, inst_mark_;
+};
+
+}  // namespace pa

@@ -1,0 +1,162 @@
+#!/usr/bin/env python3
+"""Benchmark: `proassist conformant --planner native` on every instance of
+shared/bench/conformant, one at a time, as whole processes (parse, ground,
+plan, validate), in both modes; a table per instance and a summary side by side
+with Conformant-FF's figures (cff-reference.csv). Prints tables, asserts nothing.
+
+    python scripts/bench_conformant.py [--time-limit 60] [--modes satisficing,optimal]
+        [--only DOMAIN[,DOMAIN]] [--csv OUT.csv]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import os
+import pathlib
+import statistics
+import subprocess
+import sys
+import time
+
+REPO = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "tests"))
+from conftest import BENCH  # noqa: E402  (the one place that knows where shared data lives)
+
+PROASSIST = str(pathlib.Path(sys.executable).with_name("proassist"))
+
+
+def instances(only):
+    for d in sorted(p for p in BENCH.iterdir() if p.is_dir()):
+        if only and d.name not in only:
+            continue
+        for inst in sorted(p for p in d.iterdir() if p.is_dir()):
+            yield d.name, inst
+
+
+def drive(domain: str, problem: str, mode: str, time_limit: float) -> None:
+    """The timed whole process: parse, ground, B0's components, plan; JSON on stdout."""
+    from proassist.planners import Limits
+    from proassist.report.conformant_run import run_conformant
+
+    rec = run_conformant(domain, problem, "native", Limits(time_s=time_limit), validate=False, mode=mode, workers=1)
+    print(json.dumps(rec))
+
+
+def validate(inst: pathlib.Path, plan: list, max_belief: int, timeout: float) -> str:
+    """The independent validator's verdict, in its own process with a time limit."""
+    plan_file = pathlib.Path(os.environ.get("TMPDIR", "/tmp")) / f"bench-plan-{os.getpid()}.txt"
+    plan_file.write_text("".join(a + "\n" for a in plan))
+    cmd = [PROASSIST, "validate-conformant", "--max-belief", str(max_belief),
+           str(inst / "domain.pddl"), str(inst / "problem.pddl"), str(plan_file)]
+    try:
+        rc = subprocess.run(cmd, capture_output=True, timeout=timeout).returncode
+    except subprocess.TimeoutExpired:
+        return "timeout"
+    finally:
+        plan_file.unlink(missing_ok=True)
+    return {0: "valid", 1: "INVALID", 2: "too-large"}.get(rc, f"rc={rc}")
+
+
+def run_one(inst: pathlib.Path, mode: str, time_limit: float, max_belief: int) -> dict:
+    cmd = [sys.executable, __file__, "--drive", mode, str(time_limit),
+           str(inst / "domain.pddl"), str(inst / "problem.pddl")]
+    t0 = time.perf_counter()
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=time_limit * 2 + 30)
+    except subprocess.TimeoutExpired:
+        return {"status": "timeout", "wall_s": time.perf_counter() - t0}
+    wall = time.perf_counter() - t0
+    try:
+        rec = json.loads(p.stdout)
+    except json.JSONDecodeError:
+        return {"status": f"error(rc={p.returncode})", "wall_s": wall, "message": p.stderr.strip()[-200:]}
+    rec["wall_s"] = wall
+    if rec.get("status") == "solved":
+        rec["valid"] = validate(inst, rec["plan"], max_belief, time_limit)
+    return rec
+
+
+def load_cff():
+    with open(BENCH / "cff-reference.csv") as fh:
+        return {(r["domain"], r["instance"]): r for r in csv.DictReader(fh)}
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["--drive"]:
+        drive(argv[4], argv[5], argv[1], float(argv[2]))
+        return 0
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--time-limit", type=float, default=60.0)
+    ap.add_argument("--modes", default="satisficing,optimal")
+    ap.add_argument("--only", default="")
+    ap.add_argument("--max-belief", type=int, default=1_000_000,
+                    help="validator's cap (larger beliefs: the planner's own exact check only)")
+    ap.add_argument("--csv", help="also write the per-instance rows here")
+    args = ap.parse_args(argv)
+    modes = args.modes.split(",")
+    only = set(filter(None, args.only.split(",")))
+    cff = load_cff()
+    rows = []
+    print(f"# {time.strftime('%Y-%m-%d %H:%M %Z')}, {os.cpu_count()} cores, limit {args.time_limit:g} s")
+    hdr = f"{'domain':11} {'instance':26} {'belief':>9} | {'CFF':>10} {'len':>4} {'s':>7}"
+    for m in modes:
+        hdr += f" | {m[:5]:>10} {'len':>4} {'s':>7} {'plan_s':>7} {'validator':>9}"
+    print(hdr)
+    for dom, inst in instances(only):
+        ref = cff.get((dom, inst.name), {})
+        row = {"domain": dom, "instance": inst.name, "cff_status": ref.get("status", ""),
+               "cff_len": ref.get("plan_length", ""), "cff_s": ref.get("seconds", "")}
+        line = ""
+        for m in modes:
+            rec = run_one(inst, m, args.time_limit, args.max_belief)
+            st = rec.get("status")
+            n = len(rec.get("plan") or []) if st == "solved" else ""
+            plan_s = (rec.get("stats") or {}).get("planner_time_s", "")
+            row.update({f"{m}_status": st, f"{m}_len": n, f"{m}_s": round(rec["wall_s"], 3),
+                        f"{m}_plan_s": plan_s, f"{m}_valid": rec.get("valid"), "belief": rec.get("belief_size", "")})
+            ps = f"{plan_s:7.3f}" if isinstance(plan_s, float) else f"{'':7}"
+            line += f" | {st:>10} {n!s:>4} {rec['wall_s']:7.3f} {ps} {str(rec.get('valid') or ''):>9}"
+        b = row.get("belief", "")
+        bs = f"{b:.1e}" if isinstance(b, int) and b >= 10**6 else str(b)
+        print(f"{dom:11} {inst.name:26} {bs:>9} | {row['cff_status']:>10} {row['cff_len']:>4} "
+              f"{float(row['cff_s'] or 0):7.3f}{line}", flush=True)
+        rows.append(row)
+    summarize(rows, modes)
+    if args.csv:
+        with open(args.csv, "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=sorted({k for r in rows for k in r}))
+            w.writeheader()
+            w.writerows(rows)
+    return 0
+
+
+def summarize(rows: list, modes: list) -> None:
+    print()
+    print(f"solved: Conformant-FF {sum(r['cff_status'] == 'solved' for r in rows)} of {len(rows)}", end="")
+    for m in modes:
+        print(f"; native {m} {sum(r.get(f'{m}_status') == 'solved' for r in rows)}", end="")
+    print()
+    for m in modes:
+        hard = [r for r in rows if r["cff_status"] == "solved" and float(r["cff_s"]) >= 1.0]
+        both = [r for r in hard if r.get(f"{m}_status") == "solved"]
+        print(f"{m}: of the {len(hard)} instances Conformant-FF solves in >= 1 s, native solves {len(both)}")
+        if not both:
+            continue
+        cff_med = statistics.median(float(r["cff_s"]) for r in hard)
+        nat_med = statistics.median(r[f"{m}_s"] if r.get(f"{m}_status") == "solved" else float("inf")
+                                    for r in hard)
+        ratios = [r[f"{m}_s"] / float(r["cff_s"]) for r in both]
+        longer = [r["instance"] for r in both if int(r[f"{m}_len"]) > int(r["cff_len"])]
+        print(f"  median whole-process time: CFF {cff_med:.3f} s, native {nat_med:.3f} s "
+              f"(ratio {nat_med / cff_med:.3f}); median per-instance ratio {statistics.median(ratios):.3f}")
+        print(f"  plans longer than CFF's: {len(longer)} {longer}")
+    if "optimal" in modes:
+        solved = [r for r in rows if r.get("optimal_status") == "solved"]
+        print(f"optimal: {len(solved)} instances proved optimal (A* with an admissible heuristic)")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
