@@ -4,6 +4,7 @@
 
 #include "belief_search.hpp"
 #include "plan_check.hpp"
+#include "plan_shorten.hpp"
 
 namespace pa {
 
@@ -53,6 +54,11 @@ Outcome Planner::solve(const BeliefInput& belief, Mode mode, const Limits& limit
         total.generated += out.generated;
         out.expanded = total.expanded;
         out.generated = total.generated;
+        if (out.status == Status::Solved && mode == Mode::Satisficing) {
+            out.plan = shorten_plan(task_, *store_, sample, out.plan);
+            out.cost = 0;
+            for (int a : out.plan) out.cost += task_.actions[a].cost;
+        }
         if (out.status != Status::Solved || whole) return out;
         CheckResult cr = check_plan(task_, belief, out.plan, std::max<size_t>(1, sample.size()), deadline);
         if (!cr.decided) {
