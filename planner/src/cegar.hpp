@@ -20,6 +20,8 @@ struct QueryStats {
 
 // Beliefs up to this size are searched whole, without sampling.
 constexpr size_t WHOLE_BELIEF = 32;
+// At most this many states join the sample per round.
+constexpr size_t MAX_COUNTEREXAMPLES = 64;
 
 class Planner {
 public:

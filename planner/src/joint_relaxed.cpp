@@ -6,30 +6,52 @@
 namespace pa {
 
 JointRelaxation::JointRelaxation(const Task& t) : task_(t) {
-    op_pre_of_.resize(t.nfluents);
-    unit_cond_of_.resize(t.nfluents);
+    const int n = t.nfluents;
+    neg_fact_.assign(n, -1);
+    nfacts_ = n;
+    auto need_negations = [&](const std::vector<Word>& neg) {
+        for (int f : bits_of(neg))
+            if (neg_fact_[f] < 0) {
+                neg_fact_[f] = nfacts_++;
+                neg_fluents_.push_back(f);
+            }
+    };
+    for (const Action& act : t.actions) {
+        for (const Term& term : act.pre) need_negations(term.neg);
+        for (const Effect& e : act.effects) need_negations(e.cneg);
+    }
+    for (const Term& g : t.goal) need_negations(g.neg);
+    auto facts = [&](const std::vector<Word>& pos, const std::vector<Word>& neg) {
+        std::vector<int> out = bits_of(pos);
+        for (int f : bits_of(neg)) out.push_back(neg_fact_[f]);
+        return out;
+    };
+    op_pre_of_.resize(nfacts_);
+    unit_cond_of_.resize(nfacts_);
     for (int a = 0; a < static_cast<int>(t.actions.size()); ++a) {
         const Action& act = t.actions[a];
         for (const Term& term : act.pre) {
             int o = static_cast<int>(ops_.size());
-            ops_.push_back({a, bits_of(term.pos), {}});
+            ops_.push_back({a, facts(term.pos, term.neg), {}});
             for (int f : ops_[o].pre) op_pre_of_[f].push_back(o);
             for (const Effect& e : act.effects) {
                 std::vector<int> add = bits_of(e.add);
+                for (int f : bits_of(e.del))
+                    if (neg_fact_[f] >= 0 && !test_bit(e.add.data(), f)) add.push_back(neg_fact_[f]);
                 if (add.empty()) continue;
                 int u = static_cast<int>(units_.size());
-                units_.push_back({o, bits_of(e.cpos), std::move(add)});
+                units_.push_back({o, facts(e.cpos, e.cneg), std::move(add)});
                 for (int f : units_[u].cond) unit_cond_of_[f].push_back(u);
                 ops_[o].units.push_back(u);
             }
         }
     }
-    for (const Term& g : t.goal) goal_terms_.push_back(bits_of(g.pos));
+    for (const Term& g : t.goal) goal_terms_.push_back(facts(g.pos, g.neg));
 }
 
 JointValue JointRelaxation::ff(const StateStore& store, const int* ids, int k) {
     const int n = task_.nfluents;
-    const size_t nf = static_cast<size_t>(n) * k, nu = units_.size() * k;
+    const size_t nf = static_cast<size_t>(nfacts_) * k, nu = units_.size() * k;
     fact_cost_.assign(nf, INF);
     fact_sup_.assign(nf, -1);
     op_acc_.assign(ops_.size(), 0);
@@ -40,11 +62,14 @@ JointValue JointRelaxation::ff(const StateStore& store, const int* ids, int k) {
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> q;
     for (int s = 0; s < k; ++s) {
         const Word* st = store.get(ids[s]);
+        auto initially = [&](int fact) {
+            fact_cost_[static_cast<size_t>(fact) * k + s] = 0;
+            q.push({0.0, static_cast<size_t>(fact) * k + s});
+        };
         for (int f = 0; f < n; ++f)
-            if (test_bit(st, f)) {
-                fact_cost_[static_cast<size_t>(f) * k + s] = 0;
-                q.push({0.0, static_cast<size_t>(f) * k + s});
-            }
+            if (test_bit(st, f)) initially(f);
+        for (int f : neg_fluents_)
+            if (!test_bit(st, f)) initially(neg_fact_[f]);
     }
     auto fire_unit = [&](size_t inst) {  // inst = unit * k + state
         const Unit& u = units_[inst / k];

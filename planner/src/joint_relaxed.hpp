@@ -5,7 +5,9 @@
 // state s once e's condition is reachable in s. FF's relaxed plan (Hoffmann &
 // Nebel 2001) on h_add supporters in this relaxation counts an effect used for
 // many states once, which is what makes shared actions cheap; its helpful
-// actions are those applicable in the belief that start it.
+// actions are those applicable in the belief that start it. A fluent that some
+// condition needs false gets a fact of its own, "not p", reached by deleting p
+// (so, e.g., a repair that must make a fault false is seen as needed).
 #pragma once
 #include <vector>
 
@@ -36,6 +38,9 @@ private:
         std::vector<int> cond, add;
     };
     const Task& task_;
+    int nfacts_;                    // fluents, then the negations that conditions use
+    std::vector<int> neg_fact_;     // fluent -> its "not" fact, or -1
+    std::vector<int> neg_fluents_;  // the fluents that have one
     std::vector<Op> ops_;
     std::vector<Unit> units_;
     std::vector<std::vector<int>> op_pre_of_, unit_cond_of_;  // fluent -> ops / units

@@ -165,14 +165,16 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
 
     CheckResult r;
     std::vector<Word> a(W), b(W), s(W);
-    for (size_t gi = 0; gi < groups.size() && r.counterexamples.size() < max_cex; ++gi) {
-        const std::vector<int>& cs = groups[gi];
+    for (size_t gi = 0; gi < groups.size(); ++gi) {
         long double combos = 1;
-        for (int c : cs) combos *= belief.comps[c].count(W);
+        for (int c : groups[gi]) combos *= belief.comps[c].count(W);
         if (combos > CHECK_BUDGET) {
             r.decided = false;
             return r;
         }
+    }
+    for (size_t gi = 0; gi < groups.size() && r.counterexamples.size() < max_cex; ++gi) {
+        const std::vector<int>& cs = groups[gi];
         std::vector<int> choice(belief.comps.size(), 0);
         long k = 0;
         while (true) {
@@ -202,11 +204,11 @@ CheckResult check_plan(const Task& task, const BeliefInput& belief, const std::v
                        size_t max_cex, const Deadline& deadline) {
     int W = task.W;
     if (!belief.product) return check_listed(task, belief.states.data(), belief.states.size() / W, plan, max_cex, deadline);
-    if (belief.size(W) <= LIST_LIMIT) {
-        std::vector<Word> all = listed_product(belief, W);
-        return check_listed(task, all.data(), all.size() / W, plan, max_cex, deadline);
-    }
-    return check_by_relevance(task, belief, plan, max_cex, deadline);
+    // relevance first: it finds one counterexample per failing group of checks, diverse ones
+    CheckResult r = check_by_relevance(task, belief, plan, max_cex, deadline);
+    if (r.decided || belief.size(W) > LIST_LIMIT || deadline.passed()) return r;
+    std::vector<Word> all = listed_product(belief, W);
+    return check_listed(task, all.data(), all.size() / W, plan, max_cex, deadline);
 }
 
 }  // namespace pa
