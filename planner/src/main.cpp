@@ -155,11 +155,23 @@ int main(int argc, char** argv) {
             std::cout << "error expected 'query ID ...', 'ping' or 'quit'" << std::endl;
             continue;
         }
+        // the whole query first, up to its "end", so that a bad query never desynchronises the stream
+        std::string body, l;
+        bool ended = false;
+        while (std::getline(std::cin, l)) {
+            body += l + '\n';
+            if (l == "end") {
+                ended = true;
+                break;
+            }
+        }
+        if (!ended) return 0;  // input closed inside a query: nobody is listening
         Query q;
         q.id = id;
         try {
             read_options(head, q);
-            read_belief(std::cin, task.W, q.belief);
+            std::istringstream in(body);
+            read_belief(in, task.W, q.belief);
         } catch (const std::exception& e) {
             std::cout << "result " << id << " failed reason=protocol message=" << e.what() << std::endl;
             continue;

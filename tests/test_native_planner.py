@@ -1,0 +1,173 @@
+"""The native planner against independent facts: the reference planner's
+optimal costs (a second implementation), the validator, and plans simulated
+here with the ground task's own semantics."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from conftest import BENCH
+from proassist.ground.task import TRUE_DNF, CondEffect, GroundAction, Task, holds
+from proassist.planners import LIMIT, SOLVED, UNSOLVABLE, Limits, make_planner
+from proassist.report.conformant_run import run_conformant
+
+
+def simulate_ok(task: Task, belief, plan) -> bool:
+    """Is plan applicable from, and does it reach the goal in, every state (Python semantics)?"""
+    by_name = {a.name: a for a in task.actions}
+    for s in belief:
+        for name in plan:
+            a = by_name[name]
+            if not a.applicable(s):
+                return False
+            s = a.apply(s)
+        if not holds(task.goal, s):
+            return False
+    return True
+
+
+def random_task(rng: random.Random, n: int, m: int) -> Task:
+    def lits(k):
+        pos = neg = 0
+        for f in rng.sample(range(n), k):
+            if rng.random() < 0.6:
+                pos |= 1 << f
+            else:
+                neg |= 1 << f
+        return pos, neg
+
+    actions = []
+    for i in range(m):
+        pre = tuple(lits(rng.randint(0, 2)) for _ in range(rng.choice((1, 1, 1, 2))))
+        effects = []
+        for _ in range(rng.randint(1, 3)):
+            cp, cn = lits(rng.randint(0, 2))
+            add, dele = lits(rng.randint(1, 2))
+            effects.append(CondEffect(cp, cn, add, dele))
+        actions.append(GroundAction(f"(a{i})", pre, tuple(effects), float(rng.choice((1, 1, 2, 3)))))
+    gp, gn = lits(rng.randint(1, 3))
+    names = [f"(f{i})" for i in range(n)]
+    return Task(names, [(f"f{i}", ()) for i in range(n)], actions, ((gp, gn),), has_costs=True)
+
+
+def compare_on(task, beliefs, limits=Limits(time_s=20)):
+    with make_planner("reference", task, limits) as ref, make_planner("native", task, limits, workers=1) as nat:
+        for b in beliefs:
+            r, x = ref.solve(b), nat.solve(b)
+            assert r.status in (SOLVED, UNSOLVABLE)
+            assert x.status == r.status, (b, r, x)
+            if r.solved:
+                assert x.cost == r.cost, (sorted(b), r.plan, x.plan)
+                assert simulate_ok(task, b, x.plan)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_optimal_costs_equal_reference_on_random_tasks(seed):
+    rng = random.Random(seed)
+    task = random_task(rng, n=6, m=8)
+    beliefs = [frozenset(rng.sample(range(64), rng.randint(1, 6))) for _ in range(12)]
+    compare_on(task, beliefs)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_optimal_costs_equal_reference_when_sampling(seed):
+    # beliefs above the planner's whole-belief size go through counterexample-guided sampling
+    rng = random.Random(100 + seed)
+    task = random_task(rng, n=8, m=10)
+    beliefs = [frozenset(rng.sample(range(256), rng.randint(40, 120))) for _ in range(4)]
+    compare_on(task, beliefs)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_satisficing_plans_are_conformant_on_random_tasks(seed):
+    rng = random.Random(200 + seed)
+    task = random_task(rng, n=7, m=9)
+    lim = Limits(time_s=20)
+    with make_planner("reference", task, lim) as ref, \
+            make_planner("native", task, lim, mode="satisficing", workers=1) as nat:
+        for _ in range(10):
+            b = frozenset(rng.sample(range(128), rng.randint(1, 60)))
+            r, x = ref.solve(b), nat.solve(b)
+            assert x.status == r.status
+            if x.solved:
+                assert simulate_ok(task, b, x.plan)
+                assert x.cost >= r.cost
+
+
+def test_conditional_effects_read_the_state_before_and_deletes_come_first():
+    # a: (when p (not p) (q)), (when q (r)); from {p}: q is added, r is not (q was false before)
+    p, q, r = 1, 2, 4
+    a = GroundAction("(a)", TRUE_DNF, (CondEffect(p, 0, q, p), CondEffect(q, 0, r, 0)))
+    b = GroundAction("(b)", TRUE_DNF, (CondEffect(0, 0, p, p),))  # adds and deletes p: adds win
+    task = Task(["(p)", "(q)", "(r)"], [("p", ()), ("q", ()), ("r", ())], [a, b], ((q | p, r),))
+    with make_planner("native", task, workers=1) as nat:
+        x = nat.solve(frozenset({p}))
+    assert x.solved and x.plan == ("(a)", "(b)")  # after a: {q}; b adds p; r never became true
+
+
+def test_unsolvable_and_limits():
+    p, q = 1, 2
+    flip = GroundAction("(flip)", TRUE_DNF, (CondEffect(p, 0, 0, p), CondEffect(0, p, p, 0)))
+    task = Task(["(p)", "(q)"], [("p", ()), ("q", ())], [flip], ((p, 0),))
+    with make_planner("native", task, workers=1) as nat:
+        assert nat.solve(frozenset({0, p})).status == UNSOLVABLE  # flip keeps the two worlds apart
+        assert nat.solve(frozenset({0})).plan == ("(flip)",)
+    chain = [GroundAction(f"(s{i})", ((1 << i, 0),), (CondEffect(0, 0, 1 << (i + 1), 0),)) for i in range(12)]
+    long = Task([f"(f{i})" for i in range(13)], [(f"f{i}", ()) for i in range(13)], chain, ((1 << 12, 0),))
+    with make_planner("native", long, Limits(expansions=3), workers=1) as nat:
+        res = nat.solve(frozenset({1}))
+    assert res.status == LIMIT and "expansions" in res.message
+
+
+# Bench instances the reference planner solves within a few seconds
+SMALL = ["bt/bomb_b5-t1", "bt/bomb_b5-t5", "ring/ring2_r3", "safe/safe_safe-5", "uts/uts_k-02",
+         "uts/uts_r-01", "cube/cube_d3-g2", "logistics/logistics_p-p2-2-2", "comm/comm_c-01", "coins/coins_p-01",
+         "grid/grid_small_rnd_k2_s1", "blocksworld/ipc06-blocksnormal_p01", "dispose/dispose-02-01",
+         "emptyroom/emptyroom_d4-g2"]
+
+
+def _files(name):
+    return str(BENCH / name / "domain.pddl"), str(BENCH / name / "problem.pddl")
+
+
+@pytest.mark.parametrize("name", SMALL)
+def test_bench_optimal_costs_equal_reference(name):
+    lim = Limits(time_s=30)
+    ref = run_conformant(*_files(name), "reference", lim)
+    nat = run_conformant(*_files(name), "native", lim, mode="optimal", workers=1)  # validated inside
+    assert nat["status"] == ref["status"]
+    assert nat["cost"] == ref["cost"]
+
+
+# Product beliefs (the initial belief as components): plans checked by relevance, then by the validator
+PRODUCT = ["bt/bomb_b10-t5", "comm/comm_c-05", "coins/coins_p-08", "dispose/dispose-03-01",
+           "logistics/logistics_p-p2-3-3", "ring/ring2_r4", "grid/grid_small_rnd_k3_s2", "cube/cube_d5-g3",
+           "emptyroom/emptyroom_d8-g4"]
+
+
+@pytest.mark.parametrize("name", PRODUCT)
+def test_bench_satisficing_plans_pass_the_validator(name):
+    rec = run_conformant(*_files(name), "native", Limits(time_s=30), mode="satisficing", workers=1)
+    assert rec["status"] == SOLVED and rec["valid"] is True  # run_conformant raises on an invalid plan
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_product_beliefs_match_the_listed_belief(seed):
+    # B0 as constraints (components, never listed by the native side) against the reference on B0's states
+    from proassist.belief.initial import InitialBelief
+    from proassist.ground.grounder import GroundInit
+
+    rng = random.Random(300 + seed)
+    task = random_task(rng, n=9, m=10)
+    free = rng.sample(range(9), 7)
+    groups = [free[:3], free[3:5], free[5:]]
+    cons = tuple(("oneof", tuple(((1 << f, 0),) for f in g)) for g in groups[:2])
+    init = InitialBelief(GroundInit(fixed=rng.getrandbits(9), free=tuple(sorted(free)), constraints=cons))
+    lim = Limits(time_s=20)
+    with make_planner("reference", task, lim) as ref, make_planner("native", task, lim, workers=1) as nat:
+        r, x = ref.solve(init.states()), nat.solve_init(init)
+        assert x.status == r.status
+        if r.solved:
+            assert x.cost == r.cost and simulate_ok(task, init.states(), x.plan)
