@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""Benchmark: `proassist conformant --planner native` on every instance of
-shared/bench/conformant, one at a time, as whole processes (parse, ground,
-plan, validate), in both modes; a table per instance and a summary side by side
-with Conformant-FF's figures (cff-reference.csv). Prints tables, asserts nothing.
+"""Benchmark: the native planner on every instance of shared/bench/conformant,
+one at a time, in both modes, each run a whole process (start Python, parse,
+ground, B0's components, start a worker, plan), timed from outside as
+Conformant-FF was; then the plan goes to the independent validator in a
+process of its own (not timed; its verdict is a column). A table per instance
+and a summary side by side with cff-reference.csv. Prints tables, asserts nothing.
 
     python scripts/bench_conformant.py [--time-limit 60] [--modes satisficing,optimal]
         [--only DOMAIN[,DOMAIN]] [--csv OUT.csv]
@@ -24,6 +26,7 @@ REPO = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "tests"))
 from conftest import BENCH  # noqa: E402  (the one place that knows where shared data lives)
 
+VALIDATOR_TIMEOUT_S = 30.0
 PROASSIST = str(pathlib.Path(sys.executable).with_name("proassist"))
 
 
@@ -74,7 +77,7 @@ def run_one(inst: pathlib.Path, mode: str, time_limit: float, max_belief: int) -
         return {"status": f"error(rc={p.returncode})", "wall_s": wall, "message": p.stderr.strip()[-200:]}
     rec["wall_s"] = wall
     if rec.get("status") == "solved":
-        rec["valid"] = validate(inst, rec["plan"], max_belief, time_limit)
+        rec["valid"] = validate(inst, rec["plan"], max_belief, VALIDATOR_TIMEOUT_S)
     return rec
 
 

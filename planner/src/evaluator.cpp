@@ -1,5 +1,6 @@
 #include "evaluator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pa {
@@ -37,7 +38,14 @@ BeliefValue Evaluator::optimal(const int* ids, int n) {
 }
 
 BeliefValue Evaluator::satisficing(const int* ids, int n, std::vector<int>* helpful) {
-    JointValue j = joint_.ff(store_, ids, n);
+    // by content, not id: ids depend on the worker's history, and the relaxed
+    // plan's tie-breaking on the order, so this keeps answers deterministic
+    order_.assign(ids, ids + n);
+    int W = task_.W;
+    std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+        return std::lexicographical_compare(store_.get(a), store_.get(a) + W, store_.get(b), store_.get(b) + W);
+    });
+    JointValue j = joint_.ff(store_, order_.data(), n);
     if (helpful) *helpful = std::move(j.helpful);
     return {j.h, j.tie};
 }

@@ -35,6 +35,7 @@ private:
     JointRelaxation joint_;
     std::vector<signed char> goal_;  // -1 unknown
     std::vector<double> hmax_;       // NaN unknown
+    std::vector<int> order_;
 };
 
 }  // namespace pa

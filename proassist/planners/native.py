@@ -18,7 +18,7 @@ import tempfile
 from ..belief.initial import InitialBelief
 from .interface import FAILED, LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
 from .pool import Pool, WorkerError, WorkerTimeout
-from .taskfile import hexmask, write_task
+from .taskfile import action_order, hexmask, write_task
 
 BINARY = "proassist-planner"
 MODES = ("optimal", "satisficing")
@@ -91,7 +91,7 @@ class NativePlanner(ConformantPlanner):
         self._dir = tempfile.TemporaryDirectory(prefix="proassist-native-")
         path = os.path.join(self._dir.name, "task.txt")
         write_task(task, path)
-        self._names = [a.name for a in task.actions]
+        self._names = [task.actions[i].name for i in action_order(task)]
         self._next_id = 0
         self.pool = Pool(planner_binary(), path, workers or os.cpu_count() or 1)
 

@@ -6,7 +6,7 @@ docs/native-planner.md::
     proassist-task 1
     fluents N
     fluent (at p1 s0)                  N lines, index order
-    actions M
+    actions M                          in name order (action_order)
     action COST (name arg ...)         then, for each action:
     pre K POS NEG ... (K pairs)        precondition DNF
     effects E
@@ -30,13 +30,19 @@ def _dnf(dnf: tuple) -> str:
     return " ".join([str(len(dnf))] + [f"{hexmask(p)} {hexmask(n)}" for p, n in dnf])
 
 
+def action_order(task: Task) -> list:
+    """Indices of the task's actions sorted by name: the file's numbering, so the
+    planner's answers (its tie-breaking) do not depend on the grounder's order."""
+    return sorted(range(len(task.actions)), key=lambda i: task.actions[i].name)
+
+
 def task_lines(task: Task):
     yield f"proassist-task {FORMAT_VERSION}"
     yield f"fluents {len(task.fluents)}"
     for f in task.fluents:
         yield f"fluent {f}"
     yield f"actions {len(task.actions)}"
-    for a in task.actions:
+    for a in (task.actions[i] for i in action_order(task)):
         yield f"action {a.cost!r} {a.name}"
         yield f"pre {_dnf(a.pre)}"
         yield f"effects {len(a.effects)}"
