@@ -89,7 +89,7 @@ def load_cff():
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] == ["--drive"]:
-        drive(argv[4], argv[5], argv[1], float(argv[2]))
+        drive(argv[3], argv[4], argv[1], float(argv[2]))
         return 0
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--time-limit", type=float, default=60.0)

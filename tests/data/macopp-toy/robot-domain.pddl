@@ -1,0 +1,26 @@
+(define (domain toy-fetch-robot)
+  (:requirements :typing :conditional-effects)
+  (:types room item)
+  (:constants hall - room)
+  (:predicates (h-at ?r - room) (robot-at ?r - room) (at ?i - item ?r - room)
+               (holding ?i - item) (delivered ?i - item) (connected ?a ?b - room))
+  (:action r-move                          ; H sees where R goes
+    :parameters (?a ?b - room)
+    :precondition (and (robot-at ?a) (connected ?a ?b))
+    :effect (and (not (robot-at ?a)) (robot-at ?b))
+    :observation (moving ?b))
+  (:action r-fetch                         ; inside a room: H sees only that R is busy there
+    :parameters (?i - item ?r - room)
+    :precondition (and (robot-at ?r) (at ?i ?r))
+    :effect (and (not (at ?i ?r)) (at ?i hall))
+    :observation (busy ?r))
+  (:action r-look
+    :parameters (?r - room)
+    :precondition (robot-at ?r)
+    :effect (and)
+    :observation (busy ?r))
+  (:action r-report                        ; in the hall: H sees what R says about one room
+    :parameters (?r - room)
+    :precondition (robot-at hall)
+    :effect (and)
+    :observe (forall (?i - item) (at ?i ?r))))
