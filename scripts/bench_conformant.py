@@ -39,11 +39,14 @@ def instances(only):
 
 
 def drive(domain: str, problem: str, mode: str, time_limit: float) -> None:
-    """The timed whole process: parse, ground, B0's components, plan; JSON on stdout."""
+    """The timed whole process: parse, ground, B0's components, plan; JSON on stdout.
+    Mode "reference" runs the reference planner instead (for the cost comparison)."""
     from proassist.planners import Limits
     from proassist.report.conformant_run import run_conformant
 
-    rec = run_conformant(domain, problem, "native", Limits(time_s=time_limit), validate=False, mode=mode, workers=1)
+    options = {} if mode == "reference" else {"mode": mode, "workers": 1}
+    planner = "reference" if mode == "reference" else "native"
+    rec = run_conformant(domain, problem, planner, Limits(time_s=time_limit), validate=False, **options)
     print(json.dumps(rec))
 
 
@@ -91,6 +94,9 @@ def main(argv=None) -> int:
     if argv[:1] == ["--drive"]:
         drive(argv[3], argv[4], argv[1], float(argv[2]))
         return 0
+    if argv[:1] == ["--compare"]:
+        compare(argv[1], argv[2])
+        return 0
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--time-limit", type=float, default=60.0)
     ap.add_argument("--modes", default="satisficing,optimal")
@@ -118,7 +124,7 @@ def main(argv=None) -> int:
             st = rec.get("status")
             n = len(rec.get("plan") or []) if st == "solved" else ""
             plan_s = (rec.get("stats") or {}).get("planner_time_s", "")
-            row.update({f"{m}_status": st, f"{m}_len": n, f"{m}_s": round(rec["wall_s"], 3),
+            row.update({f"{m}_status": st, f"{m}_len": n, f"{m}_cost": rec.get("cost") if st == "solved" else "", f"{m}_s": round(rec["wall_s"], 3),
                         f"{m}_plan_s": plan_s, f"{m}_valid": rec.get("valid"), "belief": rec.get("belief_size", "")})
             ps = f"{plan_s:7.3f}" if isinstance(plan_s, float) else f"{'':7}"
             line += f" | {st:>10} {n!s:>4} {rec['wall_s']:7.3f} {ps} {str(rec.get('valid') or ''):>9}"
@@ -136,13 +142,32 @@ def main(argv=None) -> int:
     return 0
 
 
+def compare(optimal_csv: str, reference_csv: str) -> None:
+    """Native optimal costs against the reference planner's, where both finished
+    (the CSVs of a --modes optimal and a --modes reference run)."""
+    def read(path):
+        with open(path) as fh:
+            return {(r["domain"], r["instance"]): r for r in csv.DictReader(fh)}
+
+    opt, ref = read(optimal_csv), read(reference_csv)
+    both = [k for k in opt if k in ref and opt[k]["optimal_status"] in ("solved", "unsolvable")
+            and ref[k]["reference_status"] in ("solved", "unsolvable")]
+    differ = [k for k in both if (opt[k]["optimal_status"], opt[k]["optimal_cost"])
+              != (ref[k]["reference_status"], ref[k]["reference_cost"])]
+    print(f"both finished: {len(both)}; same status and cost: {len(both) - len(differ)}; differ: {differ}")
+    only_native = [k for k in opt if opt[k]["optimal_status"] == "solved" and k in ref
+                   and ref[k]["reference_status"] != "solved"]
+    print(f"optimal solved by native only: {len(only_native)}; "
+          f"by the reference only: {sum(1 for k in ref if ref[k]['reference_status'] == 'solved' and k in opt and opt[k]['optimal_status'] != 'solved')}")
+
+
 def summarize(rows: list, modes: list) -> None:
     print()
     print(f"solved: Conformant-FF {sum(r['cff_status'] == 'solved' for r in rows)} of {len(rows)}", end="")
     for m in modes:
         print(f"; native {m} {sum(r.get(f'{m}_status') == 'solved' for r in rows)}", end="")
     print()
-    for m in modes:
+    for m in (m for m in modes if m != "reference"):
         hard = [r for r in rows if r["cff_status"] == "solved" and float(r["cff_s"]) >= 1.0]
         both = [r for r in hard if r.get(f"{m}_status") == "solved"]
         print(f"{m}: of the {len(hard)} instances Conformant-FF solves in >= 1 s, native solves {len(both)}")

@@ -9,7 +9,7 @@ import random
 import pytest
 
 from conftest import BENCH
-from proassist.ground.task import TRUE_DNF, CondEffect, GroundAction, Task, holds
+from proassist.ground.task import TRUE_DNF, CondEffect, GroundAction, Task, holds, mask_of
 from proassist.planners import LIMIT, SOLVED, UNSOLVABLE, Limits, make_planner
 from proassist.report.conformant_run import run_conformant
 
@@ -143,8 +143,7 @@ def test_bench_optimal_costs_equal_reference(name):
 
 # Product beliefs (the initial belief as components): plans checked by relevance, then by the validator
 PRODUCT = ["bt/bomb_b10-t5", "comm/comm_c-05", "coins/coins_p-08", "dispose/dispose-03-01",
-           "logistics/logistics_p-p2-3-3", "ring/ring2_r4", "grid/grid_small_rnd_k3_s2", "cube/cube_d5-g3",
-           "emptyroom/emptyroom_d8-g4"]
+           "logistics/logistics_p-p2-3-3", "ring/ring2_r4", "grid/grid_small_rnd_k3_s2", "cube/cube_d5-g3"]
 
 
 @pytest.mark.parametrize("name", PRODUCT)
@@ -171,3 +170,46 @@ def test_product_beliefs_match_the_listed_belief(seed):
         assert x.status == r.status
         if r.solved:
             assert x.cost == r.cost and simulate_ok(task, init.states(), x.plan)
+
+
+def test_adds_win_so_emptyroom_d8_g4_is_solvable():
+    # Conformant-FF calls it unsolvable (its "add and delete the same fact" rule); with adds
+    # winning there is a plan. Checked on all 65025 states with the ground task's semantics
+    # (the lifted validator takes minutes on this belief).
+    from proassist.belief.initial import InitialBelief
+    from proassist.ground.conformant import ground_conformant
+    from proassist.pddl.loader import load_conformant
+
+    ct = ground_conformant(load_conformant(*_files("emptyroom/emptyroom_d8-g4")))
+    init = InitialBelief(ct.init)
+    with make_planner("native", ct.task, Limits(time_s=30), mode="satisficing", workers=1) as nat:
+        res = nat.solve_init(init)
+    assert res.solved and simulate_ok(ct.task, init.states(), res.plan)
+
+
+LARGE = ["bt/bomb_b50-t1", "ring/ring-15", "comm/comm_c-18", "coins/coins_p-18"]
+
+
+@pytest.mark.parametrize("name", LARGE)
+def test_plans_for_beliefs_too_large_to_list_hold_on_sampled_states(name):
+    # beyond the validator's reach: the plan is run, with the ground task's Python semantics,
+    # from random states of B0 (one random choice per component)
+    from proassist.belief.initial import InitialBelief
+    from proassist.ground.conformant import ground_conformant
+    from proassist.pddl.loader import load_conformant
+
+    ct = ground_conformant(load_conformant(*_files(name)))
+    init = InitialBelief(ct.init)
+    assert init.size > 10**6
+    with make_planner("native", ct.task, Limits(time_s=30), mode="satisficing", workers=1) as nat:
+        res = nat.solve_init(init)
+    assert res.solved
+    rng = random.Random(7)
+    base = init.init.fixed & ~mask_of(init.init.free)
+    sample = set()
+    for _ in range(300):
+        s = base
+        for comp in init.components:
+            s |= rng.choice(comp)
+        sample.add(s)
+    assert simulate_ok(ct.task, sample, res.plan)

@@ -16,6 +16,7 @@ import sysconfig
 import tempfile
 
 from ..belief.initial import InitialBelief
+from ..ground.task import mask_of
 from .interface import FAILED, LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
 from .pool import Pool, WorkerError, WorkerTimeout
 from .taskfile import action_order, hexmask, write_task
@@ -135,7 +136,7 @@ class NativePlanner(ConformantPlanner):
     def solve_init(self, init: InitialBelief) -> PlanResult:
         """Plan from the initial belief given as independent components; never listed here."""
         m = self.mask
-        base = init.init.fixed & ~init._free_mask() & m
+        base = init.init.fixed & ~mask_of(init.init.free) & m
         comps = []
         for comp in init.components:
             choices = sorted({c & m for c in comp})
