@@ -60,10 +60,10 @@ Outcome Planner::solve(const BeliefInput& belief, Mode mode, const Limits& limit
             for (int a : out.plan) out.cost += task_.actions[a].cost;
         }
         if (out.status != Status::Solved || whole) return out;
-        // product beliefs: one counterexample per failing group of checks, diverse by construction;
-        // listed beliefs: a few per round, as neighbours in the list tend to fail alike
-        size_t cex = belief.product ? MAX_COUNTEREXAMPLES : std::max<size_t>(1, sample.size() / 4);
-        CheckResult cr = check_plan(task_, belief, out.plan, std::min(cex, MAX_COUNTEREXAMPLES), deadline);
+        // product beliefs: one per failing group of checks, diverse by construction; listed
+        // beliefs: as many as the sample has (geometric growth, few rounds), spread out
+        size_t cex = belief.product ? MAX_COUNTEREXAMPLES : std::min(sample.size(), MAX_COUNTEREXAMPLES);
+        CheckResult cr = check_plan(task_, belief, out.plan, cex, deadline);
         if (!cr.decided) {
             out.status = Status::Limit;
             out.reason = deadline.passed() ? "time" : "check";

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
 
 namespace pa {
 
@@ -38,30 +37,59 @@ long first_failure(const Task& task, const std::vector<int>& plan, const Word* s
     return dnf_holds(task.goal, a.data(), W) ? -1 : static_cast<long>(plan.size());
 }
 
+int distance(const Word* a, const Word* b, int W) {
+    int d = 0;
+    for (int i = 0; i < W; ++i) d += __builtin_popcountll(a[i] ^ b[i]);
+    return d;
+}
+
+// The first literal of a conjunction (the DNF's first term) false in s, or -1.
+int false_literal(const std::vector<Term>& dnf, const Word* s, int W) {
+    if (dnf.empty()) return -1;
+    const Term& t = dnf[0];
+    for (int i = 0; i < W; ++i) {
+        Word bad = (t.pos[i] & ~s[i]) | (t.neg[i] & s[i]);
+        if (bad) return i * 64 + __builtin_ctzll(bad);
+    }
+    return -1;
+}
+
+// One pass over the states. A failure's reason is (step, first false literal);
+// for each reason (at most max_cex of them, in order of discovery) the failing
+// state closest to the list's first state (where sampling starts) is taken:
+// like the relevance check's counterexamples, each differs from the start as
+// little as that failure allows, so each adds one new reason to plan for.
 CheckResult check_listed(const Task& task, const Word* states, size_t n, const std::vector<int>& plan,
                          size_t max_cex, const Deadline& deadline) {
     CheckResult r;
     int W = task.W;
     std::vector<Word> a(W), b(W);
-    std::set<long> seen;  // one counterexample per failing step: diverse ones help most
-    for (size_t i = 0; i < n && r.counterexamples.size() < max_cex; ++i) {
+    std::map<long, std::pair<int, size_t>> best;  // reason -> (distance, state index)
+    std::vector<long> order;
+    for (size_t i = 0; i < n; ++i) {
         if ((i & 1023) == 1023 && deadline.passed()) {
             r.decided = false;
             return r;
         }
         const Word* s = states + i * W;
         long f = first_failure(task, plan, s, a, b);
-        if (f >= 0 && seen.insert(f).second) r.counterexamples.emplace_back(s, s + W);
+        if (f < 0) continue;
+        // a holds the state where the check at step f failed
+        const std::vector<Term>& dnf = f < static_cast<long>(plan.size()) ? task.actions[plan[f]].pre : task.goal;
+        long reason = f * (task.nfluents + 1L) + false_literal(dnf, a.data(), W) + 1;
+        int d = distance(s, states, W);
+        auto it = best.find(reason);
+        if (it == best.end()) {
+            if (order.size() >= max_cex) continue;
+            best[reason] = {d, i};
+            order.push_back(reason);
+        } else if (d < it->second.first) {
+            it->second = {d, i};
+        }
     }
-    // then fill up with further failing states, in belief order
-    size_t distinct = r.counterexamples.size();
-    for (size_t i = 0; i < n && r.counterexamples.size() < max_cex; ++i) {
-        const Word* s = states + i * W;
-        if (first_failure(task, plan, s, a, b) < 0) continue;
-        bool taken = false;
-        for (size_t j = 0; j < distinct && !taken; ++j)
-            taken = std::equal(s, s + W, r.counterexamples[j].begin());
-        if (!taken) r.counterexamples.emplace_back(s, s + W);
+    for (long k : order) {
+        const Word* s = states + best[k].second * W;
+        r.counterexamples.emplace_back(s, s + W);
     }
     return r;
 }
