@@ -20,6 +20,7 @@ import os
 import pathlib
 import random
 import statistics
+from collections import Counter
 import sys
 import time
 
@@ -27,6 +28,7 @@ from proassist.belief.initial import InitialBelief
 from proassist.belief.update import update
 from proassist.ground.macopp import ground_macopp
 from proassist.pddl import file_kind
+from proassist.pddl.errors import InputError
 from proassist.pddl.loader import load_macopp
 from proassist.planners import Limits, make_planner
 
@@ -44,11 +46,12 @@ def default_problems() -> list:
 def walk_beliefs(inst, b0: frozenset, walks: int, length: int, seed: int) -> list:
     """Distinct beliefs along random walks of R's actions (the beliefs MCTS expands)."""
     rng = random.Random(seed)
+    robot = sorted(inst.robot, key=lambda ra: ra.name)  # the grounder's order varies with PYTHONHASHSEED
     seen = {b0: None}
     for _ in range(walks):
         s, b = inst.init_state, b0
         for _ in range(length):
-            moves = [ra for ra in inst.robot if ra.action.applicable(s)]
+            moves = [ra for ra in robot if ra.action.applicable(s)]
             if not moves:
                 break
             ra = rng.choice(moves)
@@ -82,7 +85,7 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--time-limit", type=float, default=10.0, help="per query")
     args = ap.parse_args(argv)
-    problems = args.problems or default_problems()
+    problems = [p for p in args.problems if file_kind(p) == "problem"] or default_problems()
     cores = os.cpu_count() or 1
     print(f"# {time.strftime('%Y-%m-%d %H:%M %Z')}, {cores} cores; walks {args.walks} x {args.length}, "
           f"seed {args.seed}; latencies in ms (round trip; worker's own time in brackets)")
@@ -90,8 +93,12 @@ def main(argv=None) -> int:
           f"{'native med':>16} {'p95':>16} | {'speed-up':>8} | {'pool calls/s':>12} | cost check")
     lim = Limits(time_s=args.time_limit)
     for prob in problems:
-        inst = ground_macopp(load_macopp(prob))
-        b0 = InitialBelief(inst.human_init).states()
+        try:
+            inst = ground_macopp(load_macopp(prob))
+            b0 = InitialBelief(inst.human_init).states()
+        except InputError as exc:
+            print(f"{prob[-34:]:34} cannot be read: {exc}")
+            continue
         beliefs = walk_beliefs(inst, b0, args.walks, args.length, args.seed)
         with make_planner("reference", inst.task, lim) as ref, \
                 make_planner("native", inst.task, lim, workers=1) as nat:
@@ -103,6 +110,7 @@ def main(argv=None) -> int:
         both = [(r, x) for r, x in zip(ref_res, nat_res) if r.solved and x.solved]
         agree = sum(r.cost == x.cost for r, x in both)
         statuses = sum(r.status == x.status for r, x in zip(ref_res, nat_res))
+        differ = Counter(f"ref {r.status}/native {x.status}" for r, x in zip(ref_res, nat_res) if r.status != x.status)
         with make_planner("native", inst.task, lim, workers=cores) as pool:
             pool.solve_many(keys[: cores])  # workers warm
             pool.cache.clear()
@@ -117,7 +125,8 @@ def main(argv=None) -> int:
               f"{statistics.median(ref_lat) * ms:13.3f} {pct(ref_lat, .95) * ms:8.3f} | "
               f"{statistics.median(nat_lat) * ms:7.3f} [{statistics.median(worker) * ms:6.3f}] "
               f"{pct(nat_lat, .95) * ms:7.3f} [{pct(worker, .95) * ms:6.3f}] | {speed:7.1f}x | {rate:12.0f} | "
-              f"status {statuses}/{len(keys)}, cost {agree}/{len(both)}", flush=True)
+              f"status {statuses}/{len(keys)}, cost {agree}/{len(both)}"
+              + "".join(f"; {k}: {v}" for k, v in sorted(differ.items())), flush=True)
     return 0
 
 
