@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "joint_relaxed.hpp"
-#include "relaxed.hpp"
+#include "hmax.hpp"
 #include "states.hpp"
 
 namespace pa {
@@ -31,7 +31,7 @@ private:
     void grow();
     const Task& task_;
     StateStore& store_;
-    Relaxation relax_;
+    HMax relax_;
     JointRelaxation joint_;
     std::vector<signed char> goal_;  // -1 unknown
     std::vector<double> hmax_;       // NaN unknown

@@ -11,7 +11,7 @@
 #pragma once
 #include <vector>
 
-#include "relaxed.hpp"
+#include "hmax.hpp"
 #include "states.hpp"
 
 namespace pa {

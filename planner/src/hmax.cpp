@@ -1,11 +1,11 @@
-#include "relaxed.hpp"
+#include "hmax.hpp"
 
 #include <algorithm>
 #include <queue>
 
 namespace pa {
 
-Relaxation::Relaxation(const Task& t) : task_(t) {
+HMax::HMax(const Task& t) : task_(t) {
     int n = t.nfluents;
     pre_of_.resize(n);
     for (int a = 0; a < static_cast<int>(t.actions.size()); ++a) {
@@ -33,7 +33,7 @@ Relaxation::Relaxation(const Task& t) : task_(t) {
     remaining_.assign(ops_.size(), 0);
 }
 
-void Relaxation::explore(const Word* s) {
+void HMax::explore(const Word* s) {
     int n = task_.nfluents;
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> q;
@@ -70,7 +70,7 @@ void Relaxation::explore(const Word* s) {
     }
 }
 
-double Relaxation::hmax(const Word* s) {
+double HMax::hmax(const Word* s) {
     explore(s);
     double best = INF;
     for (const auto& term : goal_terms_) {

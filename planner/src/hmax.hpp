@@ -11,9 +11,9 @@ namespace pa {
 
 constexpr double INF = std::numeric_limits<double>::infinity();
 
-class Relaxation {
+class HMax {
 public:
-    explicit Relaxation(const Task& t);
+    explicit HMax(const Task& t);
     double hmax(const Word* s);
 
 private:
