@@ -52,14 +52,16 @@ def random_task(rng: random.Random, n: int, m: int) -> Task:
     return Task(names, [(f"f{i}", ()) for i in range(n)], actions, ((gp, gn),), has_costs=True)
 
 
-def compare_on(task, beliefs, limits=Limits(time_s=20)):
-    with make_planner("reference", task, limits) as ref, make_planner("native", task, limits, workers=1) as nat:
+def compare_on(task, beliefs, mode="optimal", limits=Limits(time_s=20)):
+    """Same status as the reference everywhere; optimal: the same cost; satisficing: no cheaper."""
+    with make_planner("reference", task, limits) as ref, \
+            make_planner("native", task, limits, mode=mode, workers=1) as nat:
         for b in beliefs:
             r, x = ref.solve(b), nat.solve(b)
             assert r.status in (SOLVED, UNSOLVABLE)
             assert x.status == r.status, (b, r, x)
             if r.solved:
-                assert x.cost == r.cost, (sorted(b), r.plan, x.plan)
+                assert x.cost == r.cost if mode == "optimal" else x.cost >= r.cost, (sorted(b), r.plan, x.plan)
                 assert simulate_ok(task, b, x.plan)
 
 
@@ -84,16 +86,7 @@ def test_optimal_costs_equal_reference_when_sampling(seed):
 def test_satisficing_plans_are_conformant_on_random_tasks(seed):
     rng = random.Random(200 + seed)
     task = random_task(rng, n=7, m=9)
-    lim = Limits(time_s=20)
-    with make_planner("reference", task, lim) as ref, \
-            make_planner("native", task, lim, mode="satisficing", workers=1) as nat:
-        for _ in range(10):
-            b = frozenset(rng.sample(range(128), rng.randint(1, 60)))
-            r, x = ref.solve(b), nat.solve(b)
-            assert x.status == r.status
-            if x.solved:
-                assert simulate_ok(task, b, x.plan)
-                assert x.cost >= r.cost
+    compare_on(task, [frozenset(rng.sample(range(128), rng.randint(1, 60))) for _ in range(10)], "satisficing")
 
 
 def test_conditional_effects_read_the_state_before_and_deletes_come_first():
