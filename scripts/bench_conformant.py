@@ -30,11 +30,15 @@ VALIDATOR_TIMEOUT_S = 30.0
 PROASSIST = str(pathlib.Path(sys.executable).with_name("proassist"))
 
 
-def instances(only):
+def instances(only, hard_only=False):
+    cff = load_cff()
     for d in sorted(p for p in BENCH.iterdir() if p.is_dir()):
         if only and d.name not in only:
             continue
         for inst in sorted(p for p in d.iterdir() if p.is_dir()):
+            ref = cff.get((d.name, inst.name), {})
+            if hard_only and not (ref.get("status") == "solved" and float(ref["seconds"]) >= 1.0):
+                continue
             yield d.name, inst
 
 
@@ -65,7 +69,7 @@ def validate(inst: pathlib.Path, plan: list, max_belief: int, timeout: float) ->
     return {0: "valid", 1: "INVALID", 2: "too-large"}.get(rc, f"rc={rc}")
 
 
-def run_one(inst: pathlib.Path, mode: str, time_limit: float, max_belief: int) -> dict:
+def run_one(inst: pathlib.Path, mode: str, time_limit: float, max_belief: int, check: bool = True) -> dict:
     cmd = [sys.executable, __file__, "--drive", mode, str(time_limit),
            str(inst / "domain.pddl"), str(inst / "problem.pddl")]
     t0 = time.perf_counter()
@@ -79,7 +83,7 @@ def run_one(inst: pathlib.Path, mode: str, time_limit: float, max_belief: int) -
     except json.JSONDecodeError:
         return {"status": f"error(rc={p.returncode})", "wall_s": wall, "message": p.stderr.strip()[-200:]}
     rec["wall_s"] = wall
-    if rec.get("status") == "solved":
+    if rec.get("status") == "solved" and check:
         rec["valid"] = validate(inst, rec["plan"], max_belief, VALIDATOR_TIMEOUT_S)
     return rec
 
@@ -104,6 +108,9 @@ def main(argv=None) -> int:
     ap.add_argument("--max-belief", type=int, default=1_000_000,
                     help="validator's cap (larger beliefs: the planner's own exact check only)")
     ap.add_argument("--csv", help="also write the per-instance rows here")
+    ap.add_argument("--hard", action="store_true",
+                    help="only the instances Conformant-FF solves in >= 1 s (the timing target)")
+    ap.add_argument("--no-validate", action="store_true", help="skip the validator (timing reruns)")
     args = ap.parse_args(argv)
     modes = args.modes.split(",")
     only = set(filter(None, args.only.split(",")))
@@ -114,13 +121,13 @@ def main(argv=None) -> int:
     for m in modes:
         hdr += f" | {m[:5]:>10} {'len':>4} {'s':>7} {'plan_s':>7} {'validator':>9}"
     print(hdr)
-    for dom, inst in instances(only):
+    for dom, inst in instances(only, args.hard):
         ref = cff.get((dom, inst.name), {})
         row = {"domain": dom, "instance": inst.name, "cff_status": ref.get("status", ""),
                "cff_len": ref.get("plan_length", ""), "cff_s": ref.get("seconds", "")}
         line = ""
         for m in modes:
-            rec = run_one(inst, m, args.time_limit, args.max_belief)
+            rec = run_one(inst, m, args.time_limit, args.max_belief, not args.no_validate)
             st = rec.get("status")
             n = len(rec.get("plan") or []) if st == "solved" else ""
             plan_s = (rec.get("stats") or {}).get("planner_time_s", "")
