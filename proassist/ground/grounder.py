@@ -91,7 +91,8 @@ class Grounding:
         self.atoms = atoms
         self.fluents = ["(" + " ".join((p,) + args) + ")" for p, args in atoms]
         self.index = {a: i for i, a in enumerate(atoms)}
-        self.bindings = {k: list(v) for k, v in reach.bindings.items()}
+        # sorted: discovery order follows set iteration, which depends on string hashing
+        self.bindings = {k: sorted(v) for k, v in reach.bindings.items()}
         self.schemas = {s.key: s for s in schemas}
         self.ctx = GroundingContext(vocab, static, self.index, fvalues)
 
