@@ -23,6 +23,7 @@ import time
 from proassist.pddl.errors import InputError
 from proassist.report.solve_run import SolveSession, run_solve
 from proassist.search.params import SearchParams
+from proassist.search.polish import polish
 from proassist.search.secondary import best_node
 
 
@@ -57,10 +58,12 @@ def main() -> int:
                 params = SearchParams(alpha=alpha, seed=seed, time_limit=args.mcts_time)
                 t0 = time.perf_counter()
                 with SolveSession(path, **extra) as s:
-                    root = s.mcts(params).root
+                    search = s.mcts(params)
                     found = {}
                     for n in ns:
-                        best = best_node(root, dataclasses.replace(params, best_children=n))
+                        best = best_node(search.root, dataclasses.replace(params, best_children=n))
+                        if best is not None and params.polish:  # as solve does
+                            best = polish(best, search.root, search.expander, s.evaluator, params)
                         found[n] = None if best is None else params.objective(best.k, best.evaluation.human_cost)
                 times.append(time.perf_counter() - t0)
                 js.append(found[ns[0]])
