@@ -10,6 +10,9 @@ import re
 from .errors import PDDLError
 
 _TOKEN = re.compile(r"\s+|;[^\n]*|\(|\)|[^\s();]+")
+# Real PDDL nests a dozen levels; the recursive stages after parsing (formulas,
+# grounding, validation) must stay far below Python's recursion limit.
+MAX_DEPTH = 100
 
 
 class Sym(str):
@@ -52,6 +55,9 @@ def parse_sexprs(text: str, file: str = "<string>") -> list:
         tok = m.group()
         col = pos - line_start + 1
         if tok == "(":
+            if len(stack) > MAX_DEPTH:
+                raise PDDLError(f"expressions nested more than {MAX_DEPTH} levels deep are not supported",
+                                file, line, col)
             lst = SList(file, line, col)
             stack[-1].append(lst)
             stack.append(lst)
