@@ -250,6 +250,10 @@ def _declare_types(sec: SList, vocab: Vocabulary) -> None:
         vocab.types.setdefault(parents[0], ROOT_TYPE)
     for t in list(vocab.types):
         if t != ROOT_TYPE and not vocab.is_subtype(t, ROOT_TYPE):
+            chain = []
+            while t not in chain:  # t's ancestors loop: report a type on the loop itself
+                chain.append(t)
+                t = vocab.types[t]
             loc = vocab.where.get(("type", t), ("<domain>", 0, 0))
             raise PDDLError(f"type '{t}' is its own ancestor (cycle in :types)", *loc)
 
