@@ -367,6 +367,24 @@ class _FormulaParser:
     def _term_types(self, t: str, scope: dict) -> tuple:
         return scope[t] if t.startswith("?") else (self.vocab.objects[t],)
 
+    def arguments(self, node: SList, name: str, params: tuple, scope: dict, kind: str) -> tuple:
+        """The terms of ``(name t1 ...)``, checked against ``params`` (arity, then types)."""
+        args = tuple(self.term(a, scope) for a in node[1:])
+        if len(args) != len(params):
+            raise error_at(node, f"{kind} '{name}' takes {len(params)} argument(s), found {len(args)}")
+        for arg, src, param in zip(args, node[1:], params):
+            self.check_type(arg, src, param, name, scope)
+        return args
+
+    def check_type(self, arg: str, src, param: ast.Param, name: str, scope: dict) -> None:
+        have = self._term_types(arg, scope)
+        if not self.vocab.compatible(have, param.types):
+            raise error_at(
+                src,
+                f"type mismatch: '{arg}' is of type {'/'.join(have)} but argument "
+                f"{param.name} of '{name}' needs {'/'.join(param.types)}",
+            )
+
     def atom(self, node, scope: dict) -> ast.Atom:
         node = _expect_list(node, "an atom '(PREDICATE ...)'")
         if not node:
@@ -375,19 +393,7 @@ class _FormulaParser:
         pred = self.vocab.predicates.get(pname)
         if pred is None:
             raise error_at(pname, f"undefined predicate '{pname}'")
-        args = tuple(self.term(a, scope) for a in node[1:])
-        if len(args) != len(pred.params):
-            raise error_at(
-                node, f"predicate '{pname}' takes {len(pred.params)} argument(s), found {len(args)}"
-            )
-        for arg, src, param in zip(args, node[1:], pred.params):
-            have = self._term_types(arg, scope)
-            if not self.vocab.compatible(have, param.types):
-                raise error_at(
-                    src,
-                    f"type mismatch: '{arg}' is of type {'/'.join(have)} but argument "
-                    f"{param.name} of '{pname}' needs {'/'.join(param.types)}",
-                )
+        args = self.arguments(node, str(pname), pred.params, scope, "predicate")
         return ast.Atom(str(pname), args, _loc(node))
 
     # ---------------------------------------------------------- formulas
@@ -485,9 +491,7 @@ class _FormulaParser:
         params = self.vocab.functions.get(fname)
         if params is None:
             raise error_at(fname, f"undefined function '{fname}'")
-        args = tuple(self.term(a, scope) for a in amount[1:])
-        if len(args) != len(params):
-            raise error_at(amount, f"function '{fname}' takes {len(params)} argument(s), found {len(args)}")
+        args = self.arguments(amount, str(fname), params, scope, "function")
         return ast.Increase(ast.FTerm(str(fname), args, _loc(amount)))
 
     def observe(self, node, scope: dict):
@@ -586,17 +590,14 @@ def _problem_from(exprs: list, domain_vocab: Vocabulary, file: str) -> ast.Probl
 class _GroundParser(_FormulaParser):
     """Inits and goals: ground, so arguments must be objects of fitting types."""
 
-    def atom(self, node, scope: dict) -> ast.Atom:
-        at = super().atom(node, scope)
-        pred = self.vocab.predicates[at.pred]
-        for arg, src, param in zip(at.args, node[1:], pred.params):
-            if not arg.startswith("?") and not self.vocab.fits(self.vocab.objects[arg], param.types):
-                raise error_at(
-                    src,
-                    f"type mismatch: object '{arg}' is of type {self.vocab.objects[arg]} but argument "
-                    f"{param.name} of '{at.pred}' needs {'/'.join(param.types)}",
-                )
-        return at
+    def check_type(self, arg: str, src, param: ast.Param, name: str, scope: dict) -> None:
+        super().check_type(arg, src, param, name, scope)
+        if not arg.startswith("?") and not self.vocab.fits(self.vocab.objects[arg], param.types):
+            raise error_at(
+                src,
+                f"type mismatch: object '{arg}' is of type {self.vocab.objects[arg]} but argument "
+                f"{param.name} of '{name}' needs {'/'.join(param.types)}",
+            )
 
     def section_formula(self, sec: SList, what: str):
         if len(sec) != 2:
@@ -639,9 +640,10 @@ class _GroundParser(_FormulaParser):
         if len(item) != 3 or not isinstance(item[1], SList) or not item[1] or not isinstance(item[2], Sym):
             raise error_at(item, "expected '(= (FUNCTION ARGS) NUMBER)'")
         fname = _expect_name(item[1][0], "a function name")
-        if fname != TOTAL_COST and fname not in self.vocab.functions:
+        params = () if fname == TOTAL_COST else self.vocab.functions.get(fname)
+        if params is None:
             raise error_at(fname, f"undefined function '{fname}'")
-        args = tuple(self.term(a, {}) for a in item[1][1:])
+        args = self.arguments(item[1], str(fname), params, {}, "function")
         init.fvalues[(str(fname), args)] = _number(item[2])
 
 
