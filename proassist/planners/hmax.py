@@ -12,13 +12,39 @@ and the effect's positive fluents.
 from __future__ import annotations
 
 import heapq
+import time
 
 from ..ground.task import Task, iter_bits
 
 INF = float("inf")
 
 
+class DeadlineReached(Exception):
+    """A heuristic computation ran past the caller's deadline (``h.deadline``)."""
+
+
+def check_deadline(deadline) -> None:
+    if deadline is not None and time.perf_counter() > deadline:
+        raise DeadlineReached
+
+
+def max_over(h, belief) -> float:
+    """max over the belief's states of h(s), checking ``h.deadline`` as it goes."""
+    best = 0.0
+    for k, s in enumerate(belief):
+        if not k & 63:
+            check_deadline(h.deadline)
+        v = h(s)
+        if v > best:
+            best = v
+            if v == INF:
+                break
+    return best
+
+
 class HMax:
+    deadline = None  # perf_counter() time after which belief() raises DeadlineReached
+
     def __init__(self, task: Task):
         self.n = len(task.fluents)
         conds, adds, costs = [], [], []
@@ -90,11 +116,4 @@ class HMax:
                 heapq.heappush(heap, (c, g))
 
     def belief(self, belief) -> float:
-        best = 0.0
-        for s in belief:
-            v = self(s)
-            if v > best:
-                best = v
-                if v == INF:
-                    break
-        return best
+        return max_over(self, belief)

@@ -12,12 +12,14 @@ from __future__ import annotations
 import heapq
 
 from ..ground.task import Task, holds
-from .hmax import INF, HMax
+from .hmax import INF, HMax, check_deadline, max_over
 
 DEFAULT_CAP = 200_000
 
 
 class HStar:
+    deadline = None  # perf_counter() time after which a computation raises DeadlineReached
+
     def __init__(self, task: Task, cap: int = DEFAULT_CAP):
         self.task = task
         self.cap = cap
@@ -40,9 +42,13 @@ class HStar:
         actions = self.task.actions
         preds: dict = {s0: []}  # state -> [(predecessor, cost)]
         frontier = [s0]
+        explored = 0
         while frontier:
             nxt = []
             for s in frontier:
+                explored += 1
+                if not explored & 255:
+                    check_deadline(self.deadline)
                 if s in self.memo:  # already known: no need to look beyond it
                     continue
                 for a in actions:
@@ -77,11 +83,4 @@ class HStar:
         return self.memo[s0]
 
     def belief(self, belief) -> float:
-        best = 0.0
-        for s in belief:
-            v = self(s)
-            if v > best:
-                best = v
-                if v == INF:
-                    break
-        return best
+        return max_over(self, belief)

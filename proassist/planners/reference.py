@@ -15,7 +15,7 @@ import itertools
 import time
 
 from ..ground.task import holds
-from .hmax import INF, HMax
+from .hmax import INF, DeadlineReached, HMax
 from .hstar import HStar
 from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
 
@@ -29,8 +29,16 @@ class ReferencePlanner(ConformantPlanner):
         self.h = HStar(task) if heuristic == "hstar" else HMax(task)
 
     def _solve(self, start: frozenset) -> PlanResult:
+        deadline = time.perf_counter() + self.limits.time_s if self.limits.time_s else None
+        self.h.deadline = deadline  # h* may explore large state spaces: it must stop in time too
+        self.expanded = 0
+        try:
+            return self._search(start, deadline)
+        except DeadlineReached:
+            return PlanResult(LIMIT, stats={"expanded": self.expanded}, message="time limit")
+
+    def _search(self, start: frozenset, deadline) -> PlanResult:
         task, lim = self.task, self.limits
-        deadline = time.perf_counter() + lim.time_s if lim.time_s else None
         goal = task.goal
         h0 = self.h.belief(start)
         if h0 == INF:
@@ -48,6 +56,7 @@ class ReferencePlanner(ConformantPlanner):
             if all(holds(goal, s) for s in b):
                 return PlanResult(SOLVED, self._plan(parent, b), gb, {"expanded": expanded})
             expanded += 1
+            self.expanded = expanded
             if lim.expansions is not None and expanded > lim.expansions:
                 return PlanResult(LIMIT, stats={"expanded": expanded}, message="expansion limit")
             if deadline is not None and time.perf_counter() > deadline:
