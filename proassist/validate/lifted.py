@@ -136,28 +136,65 @@ def _ground_atoms(f, out: set) -> set:
     return out
 
 
+def _partial_value(f, state: frozenset, decided) -> bool | None:
+    """Three-valued truth of an init formula when only the atoms ``decided`` says
+    are decided (true iff in ``state``); None: not decided yet."""
+    if isinstance(f, ast.Atom):
+        a = (f.pred, f.args)
+        return (a in state) if decided(a) else None
+    if isinstance(f, ast.Not):
+        v = _partial_value(f.arg, state, decided)
+        return None if v is None else not v
+    if isinstance(f, (ast.And, ast.Or)):
+        decisive = isinstance(f, ast.Or)  # one true part decides an or, one false part an and
+        undecided = False
+        for part in f.parts:
+            v = _partial_value(part, state, decided)
+            if v is decisive:
+                return decisive
+            undecided = undecided or v is None
+        return None if undecided else not decisive
+    return None  # quantifiers, equality: left to the complete check
+
+
+def _propositional(f) -> bool:
+    if isinstance(f, ast.Atom):
+        return True
+    if isinstance(f, ast.Not):
+        return _propositional(f.arg)
+    return isinstance(f, (ast.And, ast.Or)) and all(_propositional(p) for p in f.parts)
+
+
 def enumerate_init(model: LiftedModel, init: ast.Init, cap: int = 1_000_000) -> list:
-    """Every complete state an init allows (closed world), by backtracking over
-    its open atoms; a constraint is checked as soon as all its atoms have values."""
+    """Every complete state an init allows (closed world), by depth-first search
+    over its open atoms. A constraint is checked exactly once all its atoms have
+    values, and three-valued after each of its atoms gets one (exact once the
+    last one has), so a large oneof is cut as soon as two members hold instead
+    of after 2^n assignments."""
     constraints = [("oneof", g) for g in init.oneofs] + [("or", g) for g in init.ors]
     constraints += [("or", (a,)) for a in init.facts] + [("or", (ast.Not(a),)) for a in init.negated]
-    open_atoms = []
-    for a in init.unknown:
-        open_atoms.append((a.pred, a.args))
+    open_atoms = []  # constrained atoms first, group by group: constraints decide early
     for _, group in constraints[: len(init.oneofs) + len(init.ors)]:
         for f in group:
             open_atoms.extend(sorted(_ground_atoms(f, set())))
+    for a in init.unknown:
+        open_atoms.append((a.pred, a.args))
     open_atoms = list(dict.fromkeys(open_atoms))
     open_set = set(open_atoms)
     base = {(a.pred, a.args) for a in init.facts if (a.pred, a.args) not in open_set}
     position = {a: i for i, a in enumerate(open_atoms)}
     due = [[] for _ in range(len(open_atoms) + 1)]  # constraints checkable after atom i
+    watch = [[] for _ in open_atoms]  # constraints over open atom i
     for kind, group in constraints:
         atoms = set()
         for f in group:
             _ground_atoms(f, atoms)
-        last = max((position[a] + 1 for a in atoms if a in open_set), default=0)
-        due[last].append((kind, group))
+        watched = atoms & open_set
+        for a in watched:
+            watch[position[a]].append((kind, group))
+        if not watched or not all(_propositional(f) for f in group):  # else the watch is exact at the end
+            last = max((position[a] + 1 for a in watched), default=0)
+            due[last].append((kind, group))
     out = []
 
     def ok(cs, state):
@@ -167,16 +204,31 @@ def enumerate_init(model: LiftedModel, init: ast.Init, cap: int = 1_000_000) -> 
                 return False
         return True
 
-    def rec(i: int, state: frozenset):
+    def hopeless(cs, state, n_decided: int) -> bool:
+        def decided(a):
+            return a not in open_set or position[a] < n_decided
+
+        for kind, group in cs:
+            trues = undecided = 0
+            for f in group:
+                v = _partial_value(f, state, decided)
+                trues += v is True
+                undecided += v is None
+            if trues + undecided == 0 or (kind == "oneof" and trues > 1):
+                return True
+        return False
+
+    stack = [(0, frozenset(base))]  # explicit: inits may leave thousands of atoms open
+    while stack:
+        i, state = stack.pop()
         if not ok(due[i], state):
-            return
+            continue
         if i == len(open_atoms):
             out.append(state)
             if len(out) > cap:
                 raise BeliefTooLarge(len(out), cap, "initial belief")
-            return
-        rec(i + 1, state)
-        rec(i + 1, state | {open_atoms[i]})
-
-    rec(0, frozenset(base))
+            continue
+        for nxt in (state | {open_atoms[i]}, state):
+            if not hopeless(watch[i], nxt, i + 1):
+                stack.append((i + 1, nxt))
     return out
