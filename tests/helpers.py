@@ -1,0 +1,65 @@
+"""Helpers several test files share: the bench instances in both dialects,
+B0 as sets of atoms, the CFF reference figures."""
+
+from __future__ import annotations
+
+import csv
+import functools
+import pathlib
+
+from proassist.belief.initial import InitialBelief
+from proassist.ground.conformant import ground_conformant
+from proassist.ground.task import iter_bits
+from proassist.pddl import file_kind
+from proassist.pddl.loader import load_conformant
+
+from conftest import BENCH
+
+
+def bench_instances() -> list:
+    """Every bench instance folder, sorted (``domain/instance``)."""
+    return sorted(p.parent for p in BENCH.glob("*/*/domain.pddl"))
+
+
+def instance_id(folder: pathlib.Path) -> str:
+    return f"{folder.parent.name}/{folder.name}"
+
+
+def cff_files(folder: pathlib.Path) -> tuple:
+    return str(folder / "domain.pddl"), str(folder / "problem.pddl")
+
+
+def ipc_files(folder: pathlib.Path) -> tuple:
+    """The original IPC-format domain and problem; their file names vary, the contents tell."""
+    kinds = {}
+    for f in sorted((folder / "orig").glob("*.pddl")):
+        kinds.setdefault(file_kind(str(f)), str(f))
+    return kinds["domain"], kinds["problem"]
+
+
+@functools.lru_cache(maxsize=None)
+def grounded(domain: str, problem: str):
+    """(model, ConformantTask, InitialBelief with no practical cap) of two files, cached."""
+    model = load_conformant(domain, problem)
+    ct = ground_conformant(model)
+    return model, ct, InitialBelief(ct.init, 10**30)
+
+
+def state_atoms(task, s: int) -> frozenset:
+    """A ground state as a set of (pred, args) atoms, static facts included."""
+    return frozenset(task.atoms[i] for i in iter_bits(s)) | frozenset(task.static_facts)
+
+
+def belief_atoms(task, states) -> set:
+    return {state_atoms(task, s) for s in states}
+
+
+@functools.lru_cache(maxsize=None)
+def cff_reference() -> dict:
+    """instance -> (status, plan length or None), from cff-reference.csv."""
+    out = {}
+    with open(BENCH / "cff-reference.csv") as fh:
+        for row in csv.DictReader(fh):
+            length = int(row["plan_length"]) if row["plan_length"] else None
+            out[f"{row['domain']}/{row['instance']}"] = (row["status"], length)
+    return out
