@@ -237,5 +237,6 @@ def test_blocks5_is_unsolvable_because_b0_has_cyclic_towers(dialect):
     assert not any(_reaches_goal(task, s) for s in cyclic)  # exhaustive search from each
     h = HStar(task)  # exact classical distance: finite from every acyclic state
     assert all(h(s) < float("inf") for s in states if s not in set(cyclic))
+    assert not h.too_large  # every value was exact (no h_max stand-in)
     r = ReferencePlanner(task, Limits(time_s=30)).solve(states)
     assert r.status == UNSOLVABLE
