@@ -154,12 +154,11 @@ def test_every_malformed_input_ends_in_input_error(tmp_path):
         mutant = original
         for _ in range(rng.choice((1, 1, 2, 3))):
             mutant = _mutate(mutant, rng, symbols)
-        paths = {}
-        for r, p in files.items():
-            target = tmp_path / f"m{n % 7}" / p.name
-            target.parent.mkdir(exist_ok=True)
-            target.write_text(mutant if r == role else texts[p], encoding="utf-8", errors="surrogateescape")
-            paths[r] = str(target)
+        # only the mutant is written (the other files are read where they are), each to a
+        # fresh name: rewriting a file in place costs milliseconds on ext4
+        target = tmp_path / f"{n}-{files[role].name}"
+        target.write_text(mutant, encoding="utf-8", errors="surrogateescape")
+        paths = {r: str(target if r == role else p) for r, p in files.items()}
         try:
             _run(kind, paths)
             accepted += 1
@@ -170,6 +169,7 @@ def test_every_malformed_input_ends_in_input_error(tmp_path):
             rejected += 1
         except Exception:  # noqa: BLE001 - this is what the test looks for
             crashes.append((n, files[role].name, mutant, traceback.format_exc(limit=-3)))
+        target.unlink()
     assert not crashes, "\n\n".join(f"mutant {n} of {name}:\n{tb}" for n, name, _, tb in crashes[:5])
     assert rejected + accepted == MUTANTS >= 5000
     # the mutations must really break files (else the test proves nothing) and
