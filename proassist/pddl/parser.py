@@ -99,13 +99,14 @@ class _TypedListParser:
         self.vocab = vocab
 
     def parse(self, items: list, what: str, variables: bool) -> list:
+        what = ("an " if what[0] in "aeiou" else "a ") + what
         out, pending = [], []
         i = 0
         while i < len(items):
             tok = items[i]
             if isinstance(tok, Sym) and tok == "-":
                 if not pending:
-                    raise error_at(tok, f"expected a {what} before '-'")
+                    raise error_at(tok, f"expected {what} before '-'")
                 if i + 1 >= len(items):
                     raise error_at(tok, "expected a type after '-'")
                 types = self.type_ref(items[i + 1])
@@ -113,11 +114,11 @@ class _TypedListParser:
                 pending = []
                 i += 2
                 continue
-            sym = _expect_sym(tok, f"a {what}")
+            sym = _expect_sym(tok, what)
             if variables and not sym.startswith("?"):
                 raise error_at(sym, f"expected a variable such as '?x', found '{sym}'")
             if not variables:
-                _expect_name(sym, f"a {what}")
+                _expect_name(sym, what)
             pending.append(sym)
             i += 1
         out.extend((p, (ROOT_TYPE,)) for p in pending)
