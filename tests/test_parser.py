@@ -112,6 +112,14 @@ class TestSyntaxErrors:
         e = err(dom, DOMAIN.replace(":strips", ":strip"))
         assert e.message == "unknown requirement ':strip'"
 
+    def test_typed_lists(self):
+        e = err(prob, PROBLEM.replace("(:objects r1 - room", "(:objects - room"))
+        assert where(e) == ("p.pddl", 2, 13) and e.message == "expected an object before '-'"
+        e = err(dom, DOMAIN.replace("(?i - item ?r - room)\n", "(?i - item ?r -)\n"))
+        assert where(e) == ("d.pddl", 5, 40) and e.message == "expected a type after '-'"
+        e = err(dom, DOMAIN.replace("(p))", "(p x))"))
+        assert where(e) == ("d.pddl", 4, 44) and e.message == "expected a variable such as '?x', found 'x'"
+
     def test_non_utf8_and_missing_files(self, tmp_path):
         f = tmp_path / "bad.pddl"
         f.write_bytes(b"(define (domain d)\xff)")
