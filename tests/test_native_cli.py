@@ -32,8 +32,18 @@ def test_satisficing_mode_on_a_belief_beyond_the_listing_cap():
     res = run(*files("bt/bomb_b20-t5"), "--mode", "satisficing", "--max-belief", "1000", "--json")
     assert res.exit_code == 0, res.output
     rec = json.loads(res.output)
-    assert rec["belief_size"] == 2**20 and rec["valid"] is None and "not validated" in rec["message"]
+    assert rec["belief_size"] == 2**20 and rec["valid"] is True
+    assert rec["validation"].startswith("factored check: 21 worlds of 1048576")  # one per bomb, and one
     assert len(rec["plan"]) >= 35  # 20 dunks, and a flush before each toilet's reuse: 20 + 15
+
+
+def test_a_plan_too_large_even_for_the_factored_check_is_marked_unvalidated():
+    res = run(*files("bt/bomb_b20-t5"), "--mode", "satisficing", "--max-belief", "10", "--json")
+    assert res.exit_code == 0, res.output
+    rec = json.loads(res.output)
+    assert rec["valid"] is None and "not validated independently" in rec["message"]
+    plain = run(*files("bt/bomb_b20-t5"), "--mode", "satisficing", "--max-belief", "10")
+    assert "checked by the planner only" in plain.output
 
 
 def test_unsolvable_and_limit_exit_codes():

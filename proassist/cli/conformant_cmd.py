@@ -70,8 +70,8 @@ def _files(files, domain_opt, problem_opt):
 def _print(rec: dict) -> None:
     if rec["status"] == SOLVED:
         n = len(rec["plan"])
-        checked = ("validated on every state" if rec.get("valid") else
-                   "checked by the native planner only: too many states for the validator")
+        checked = ("checked by the planner only: " + rec["message"] if not rec.get("valid") else
+                   "validated, " + rec["validation"] if rec.get("validation") else "validated on every state")
         click.echo(f"plan: {n} step{'s' if n != 1 else ''}, cost {rec['cost']:g} ({checked})")
         for i, a in enumerate(rec["plan"], 1):
             click.echo(f"  {i:3d}. {a}")

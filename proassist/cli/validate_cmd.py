@@ -34,7 +34,8 @@ def validate_conformant(domain, problem, planfile, max_belief):
         raise InputError(f"{planfile}: cannot read plan: {exc.strerror}") from None
     verdict = check_conformant_plan(model.domain, model.problem, plan, max_belief)
     if verdict.valid:
-        click.echo(f"valid: {len(plan)} steps, cost {verdict.cost:g}, checked on {verdict.states} states")
+        how = verdict.message or f"checked on {verdict.states} states"
+        click.echo(f"valid: {len(plan)} steps, cost {verdict.cost:g}, {how}")
         sys.exit(exits.OK)
     click.echo(f"invalid: {verdict.message}")
     sys.exit(exits.UNSOLVABLE)

@@ -7,6 +7,7 @@ import time
 
 from ..belief.initial import InitialBelief
 from ..ground.conformant import ground_conformant
+from ..pddl.errors import BeliefTooLarge
 from ..pddl.loader import load_conformant
 from ..planners import DEFAULT_PLANNER, SOLVED, Limits, make_planner
 from ..validate.conformant import validate_conformant
@@ -37,15 +38,17 @@ def run_conformant(domain_path: str, problem_path: str, planner: str = DEFAULT_P
     }
     if result.status == SOLVED and not validate:  # the caller validates separately (benchmarks)
         record["valid"] = None
-    elif result.status == SOLVED and init.size > max_belief:
-        # too many states for the validator to list; the native planner's exact check passed
-        record["valid"] = None
-        record["message"] = (f"not validated independently: {init.size} states exceed --max-belief "
-                             f"{max_belief}; checked by the planner's own exact plan check")
     elif result.status == SOLVED:
-        verdict = validate_conformant(model.domain, model.problem, list(result.plan), max_belief)
+        try:
+            verdict = validate_conformant(model.domain, model.problem, list(result.plan), max_belief)
+        except BeliefTooLarge as exc:  # even the factored check needs more worlds than allowed
+            record["valid"] = None
+            record["message"] = f"not validated independently: {exc}; checked by the planner's own plan check"
+            return record
         if not verdict.valid:
             raise InvalidPlanError(f"{planner} returned an invalid plan: {verdict.message}")
         record["valid"] = True
         record["cost"] = verdict.cost
+        if verdict.message:
+            record["validation"] = verdict.message
     return record

@@ -6,6 +6,7 @@ import re
 from dataclasses import dataclass
 
 from ..pddl import ast
+from .factored import NotFactorable, check_dependencies, factor_init, worlds_to_check
 from .lifted import LiftedModel, PlanSyntaxError, enumerate_init
 
 _STEP_PREFIX = re.compile(r"^\s*(step\s+)?\d+\s*:\s*", re.IGNORECASE)
@@ -80,12 +81,31 @@ def plan_cost(domain: ast.Domain, plan: list, cost_sum: float) -> float:
     return cost_sum if _declares_costs(domain) else float(len(plan))
 
 
-def validate_conformant(domain: ast.Domain, problem: ast.Problem, plan: list, cap: int = 1_000_000) -> Verdict:
+def validate_conformant(domain: ast.Domain, problem: ast.Problem, plan: list, cap: int = 1_000_000,
+                        method: str = "auto") -> Verdict:
+    """Simulate ``plan`` from every state of the initial belief ("full"), or from the worlds
+    the factored check needs ("factored", see :mod:`factored`); "auto": the full check up to
+    ``cap`` states, the factored one beyond."""
     model = LiftedModel(problem.vocab, problem.init.fvalues)
-    states = enumerate_init(model, problem.init, cap)
+    try:
+        fact = factor_init(model, problem.init, cap) if method != "full" else None
+    except NotFactorable:
+        if method == "factored":
+            raise
+        fact = None
+    if fact is None or (method == "auto" and fact.size <= cap):
+        states, size = enumerate_init(model, problem.init, cap), None
+    else:
+        steps = [model.parse_step(domain, s) for s in plan]
+        comp_of = {a: i for i, atoms in enumerate(fact.atoms) for a in atoms}
+        states, size = worlds_to_check(fact, check_dependencies(model, steps, problem.goal, comp_of), cap), fact.size
     if not states:
         return Verdict(False, message="the initial belief is empty")
     v = simulate(model, domain, states, plan, problem.goal)
     if v.valid:
         v.cost = plan_cost(domain, plan, v.cost)
+    if size is not None and v.valid:
+        v.message = f"factored check: {len(states)} worlds of {size} cover every precondition, goal and cost"
+    if size is not None:
+        v.states = size
     return v
