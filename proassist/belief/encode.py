@@ -34,20 +34,32 @@ def encode_belief(states, task: Task) -> EncodedBelief:
     states = list(states)
     if not states:
         raise ValueError("cannot encode an empty belief")
+    return encode_product(0, [states], task)
+
+
+def encode_product(base: int, components: list, task: Task) -> EncodedBelief:
+    """The belief of every ``base | c1 | ... | cn`` with ci one of ``components[i]``
+    (InitialBelief's form; the components' fluents are disjoint and off in base),
+    written without listing it: each component is encoded on its own."""
     n = len(task.fluents)
     everything = (1 << n) - 1
-    t, f = everything, everything
-    for s in states:
-        t &= s
-        f &= ~s
-    unknown_mask = everything & ~(t | f)
+    known, unknown_by_comp = base, []
+    for choices in components:
+        t, f = everything, everything
+        for c in choices:
+            t &= c
+            f &= ~c
+        known |= t
+        unknown_by_comp.append((choices, everything & ~(t | f)))
     static = ["(" + " ".join((p,) + args) + ")" for p, args in task.static_facts]
-    enc = EncodedBelief(known=static + [task.fluents[i] for i in iter_bits(t)], unknown=[])
-    if not unknown_mask:
-        return enc
-    var = list(iter_bits(unknown_mask))
-    for comp_index, comp in enumerate(_components(states, var)):
-        _encode_component(enc, task, states, comp, comp_index)
+    enc = EncodedBelief(known=static + [task.fluents[i] for i in iter_bits(known)], unknown=[])
+    k = 0
+    for choices, unknown_mask in unknown_by_comp:
+        if not unknown_mask:
+            continue
+        for comp in _components(choices, list(iter_bits(unknown_mask))):
+            _encode_component(enc, task, choices, comp, k)
+            k += 1
     return enc
 
 
@@ -128,7 +140,11 @@ def _spread(c: int, comp: list) -> int:
 def write_conformant(domain: ast.Domain, problem: ast.Problem, task: Task, states, name: str = None) -> tuple:
     """(domain text, problem text) of H's conformant problem from ``states``,
     in Conformant-FF's dialect; ``problem`` supplies objects and H's goal."""
-    enc = encode_belief(states, task)
+    return write_encoded(domain, problem, encode_belief(states, task), name)
+
+
+def write_encoded(domain: ast.Domain, problem: ast.Problem, enc: EncodedBelief, name: str = None) -> tuple:
+    """(domain text, problem text) for an already encoded belief."""
     vocab = problem.vocab
     objects = {o: t for o, t in vocab.objects.items() if o not in domain.constants}
     dom = write_domain(domain, vocab, tuple(enc.world_predicates))

@@ -10,9 +10,11 @@ import click
 from ..pddl import file_kind
 from ..pddl.errors import InputError
 from ..planners import DEFAULT_PLANNER, FAILED, LIMIT, PLANNERS, SOLVED, Limits
+from ..report.cff_compat import cff_compatible
 from ..report.conformant_run import run_conformant
 from . import exits
 from .guard import guarded
+from .planner_opts import cff_option, planner_options
 
 
 @click.command()
@@ -20,8 +22,10 @@ from .guard import guarded
 @click.option("-o", "domain_opt", type=click.Path(dir_okay=False), help="Domain file (Conformant-FF style).")
 @click.option("-f", "problem_opt", type=click.Path(dir_okay=False), help="Problem file (Conformant-FF style).")
 @click.option("--planner", type=click.Choice(PLANNERS), default=DEFAULT_PLANNER, show_default=True)
-@click.option("--mode", type=click.Choice(("optimal", "satisficing")), default="optimal", show_default=True,
-              help="native planner: optimal costs (A*) or a fast plan (greedy, FF heuristic).")
+@cff_option
+@click.option("--mode", type=click.Choice(("optimal", "satisficing")), default=None,
+              help="native planner: optimal costs (A*, the default) or a fast plan (greedy, FF heuristic; "
+                   "the default with --cff-output).")
 @click.option("--workers", type=int, default=1, show_default=True, help="native planner: worker processes.")
 @click.option("--time-limit", type=float, default=60.0, show_default=True, help="Seconds for the search.")
 @click.option("--max-expansions", type=int, default=None, help="Stop after this many expanded beliefs.")
@@ -31,16 +35,22 @@ from .guard import guarded
                    "exact check only.")
 @click.option("--json", "as_json", is_flag=True, help="One JSON object on stdout.")
 @click.option("--plan-out", type=click.Path(dir_okay=False), help="Also write the plan here, one action a line.")
+@click.option("--cff-output", is_flag=True,
+              help="Behave like Conformant-FF (as proassist-cff does): its output format and exit codes "
+                   "(0 plan or proven unsolvable, 1 goal simplified or syntax error); native planner.")
 @guarded
-def conformant(files, domain_opt, problem_opt, planner, mode, workers, time_limit, max_expansions, max_belief,
-               as_json, plan_out):
+def conformant(files, domain_opt, problem_opt, planner, cff, mode, workers, time_limit, max_expansions, max_belief,
+               as_json, plan_out, cff_output):
     """Find a conformant plan: DOMAIN PROBLEM, or -o DOMAIN -f PROBLEM.
 
-    Exit codes: 0 plan, 1 unsolvable, 2 bad input, 3 limit reached.
+    Exit codes: 0 plan, 1 unsolvable, 2 bad input, 3 limit reached
+    (with --cff-output, Conformant-FF's: see docs/cff-backend.md).
     """
     domain, problem = _files(files, domain_opt, problem_opt)
+    if cff_output:
+        sys.exit(cff_compatible(domain, problem, mode or "satisficing", time_limit))
     limits = Limits(time_s=time_limit, expansions=max_expansions)
-    options = {"mode": mode, "workers": workers} if planner == "native" else {}
+    options = planner_options(planner, cff, mode=mode or "optimal", workers=workers)
     rec = run_conformant(domain, problem, planner, limits, max_belief, **options)
     if plan_out and rec["status"] == SOLVED:
         with open(plan_out, "w") as fh:

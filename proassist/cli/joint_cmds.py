@@ -15,6 +15,7 @@ from ..validate.conformant import read_plan
 from ..validate.joint import JointValidator
 from . import exits
 from .guard import guarded
+from .planner_opts import cff_option, planner_options
 
 
 def _read_text(path: str) -> str:
@@ -64,18 +65,20 @@ def validate(problem, joint_plan, robot_domain, human_domain, budget):
 @click.option("--robot-domain", type=click.Path(dir_okay=False))
 @click.option("--human-domain", type=click.Path(dir_okay=False))
 @click.option("--planner", type=click.Choice(PLANNERS), default=DEFAULT_PLANNER, show_default=True)
+@cff_option
 @click.option("--query-time-limit", type=float, default=60.0, show_default=True)
 @click.option("--budget", "-L", type=int, default=15, show_default=True)
 @click.option("--json", "as_json", is_flag=True)
 @guarded
-def evaluate(problem, plan_file, robot_domain, human_domain, planner, query_time_limit, budget, as_json):
+def evaluate(problem, plan_file, robot_domain, human_domain, planner, cff, query_time_limit, budget, as_json):
     """Replay R's plan: H's belief after each step, her best plan and cost from it.
 
     Exit codes: 0 the joint plan is valid, 1 it is not, 2 bad input.
     """
+    popts = planner_options(planner, cff)
     plan = read_plan(_read_text(plan_file))
     out = run_evaluate(problem, plan, robot_domain, human_domain, planner, Limits(time_s=query_time_limit),
-                       budget=budget)
+                       budget=budget, planner_options=popts)
     if as_json:
         click.echo(json.dumps(out))
     else:

@@ -13,6 +13,7 @@ from ..report.tables import print_solve
 from ..search.params import SearchParams
 from . import exits
 from .guard import guarded
+from .planner_opts import cff_option, planner_options
 from .progress import progress_reporter
 
 D = SearchParams()
@@ -49,6 +50,7 @@ def search_options(fn):
                      help="Exhaustive search with branch-and-bound: the certified optimum (small instances)."),
         click.option("--planner", type=click.Choice(PLANNERS), default=DEFAULT_PLANNER, show_default=True,
                      help="H's conformant planner."),
+        cff_option,
         click.option("--query-time-limit", type=float, default=10.0, show_default=True,
                      help="Seconds per conformant query."),
         click.option("--time-limit", type=float, default=None, help="Seconds for R's search (default: none)."),
@@ -84,11 +86,13 @@ def solve(problem, robot_domain, human_domain, as_json, dump_problems, **opts):
     2 bad input, 3 H's unassisted problem hit the planner's limit.
     """
     params = params_from(opts)
+    popts = planner_options(opts["planner"], opts["cff"])
     total = params.iterations if not opts["exact"] else None
     with progress_reporter(total, "search") as tick:
         try:
             rec = run_solve(problem, robot_domain, human_domain, opts["planner"], params, opts["exact"],
-                            Limits(time_s=opts["query_time_limit"]), opts["max_belief"], dump_problems, tick)
+                            Limits(time_s=opts["query_time_limit"]), opts["max_belief"], dump_problems, tick,
+                            planner_options=popts)
         except PlannerLimit as exc:
             click.echo(f"limit: {exc}", err=True)
             sys.exit(exits.LIMIT)

@@ -4,12 +4,14 @@ from __future__ import annotations
 
 from .interface import FAILED, LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
 
-PLANNERS = ("reference", "native")
+PLANNERS = ("reference", "native", "cff")
 DEFAULT_PLANNER = "native"
 
 
-def make_planner(name: str, task, limits: Limits = Limits(), **options) -> ConformantPlanner:
-    """The planner called ``name`` for ``task``."""
+def make_planner(name: str, task, limits: Limits = Limits(), model=None, **options) -> ConformantPlanner:
+    """The planner called ``name`` for ``task``. ``model`` is the lifted conformant
+    model the task was ground from (a ``ConformantModel``: H's domain, and the problem
+    for objects and goal); only planners that write PDDL (cff) use it."""
     if name == "reference":
         from .reference import ReferencePlanner
 
@@ -18,6 +20,10 @@ def make_planner(name: str, task, limits: Limits = Limits(), **options) -> Confo
         from .native import NativePlanner
 
         return NativePlanner(task, limits, **options)
+    if name == "cff":
+        from .cff import CffPlanner
+
+        return CffPlanner(task, limits, model, **options)
     raise ValueError(f"unknown planner {name!r}; choose one of {', '.join(PLANNERS)}")
 
 

@@ -14,7 +14,7 @@ import time
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 
-from ..ground.task import Task
+from ..ground.task import Task, mask_of
 
 SOLVED, UNSOLVABLE, LIMIT, FAILED = "solved", "unsolvable", "limit", "failed"
 
@@ -64,6 +64,7 @@ class ConformantPlanner(ABC):
         self.cache: dict = {}
         self.queries = 0
         self.cache_hits = 0
+        self.invalid_plans = 0  # plans the backend returned that failed the check (answered failed)
 
     def project(self, belief) -> frozenset:
         m = self.mask
@@ -86,7 +87,42 @@ class ConformantPlanner(ABC):
         return result
 
     def solve_many(self, beliefs: list) -> list:
-        return [self.solve(b) for b in beliefs]
+        """Answer several beliefs; the uncached ones go to ``_solve_batch`` at once
+        (backends that can plan in parallel override it)."""
+        keys = [self.project(b) for b in beliefs]
+        todo = list(dict.fromkeys(k for k in keys if k not in self.cache))
+        fresh = dict(zip(todo, self._solve_batch(todo)))
+        for k, result in fresh.items():
+            result.stats.setdefault("belief_size", len(k))
+            if result.status != FAILED:  # a crashed backend may do better next time
+                self.cache[k] = result
+        self.queries += len(keys)
+        self.cache_hits += len(keys) - len(todo)
+        return [fresh[k] if k in fresh else self.cache[k] for k in keys]
+
+    def _solve_batch(self, beliefs: list) -> list:
+        """Plan from each projected belief (default: one after the other)."""
+        out = []
+        for b in beliefs:
+            t0 = time.perf_counter()
+            result = self._solve(b)
+            result.stats.setdefault("time_s", time.perf_counter() - t0)
+            out.append(result)
+        return out
+
+    def project_components(self, init) -> tuple:
+        """An ``InitialBelief`` projected like a belief: (base state, [choices of each
+        component that still varies]); components that become constant fold into the base."""
+        m = self.mask
+        base = init.init.fixed & ~mask_of(init.init.free) & m
+        comps = []
+        for comp in init.components:
+            choices = sorted({c & m for c in comp})
+            if len(choices) == 1:
+                base |= choices[0]
+            else:
+                comps.append(choices)
+        return base, comps
 
     def solve_init(self, init) -> PlanResult:
         """Plan from an initial belief given as an ``InitialBelief`` (constraints).

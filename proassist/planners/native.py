@@ -16,7 +16,6 @@ import sysconfig
 import tempfile
 
 from ..belief.initial import InitialBelief
-from ..ground.task import mask_of
 from .interface import FAILED, LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
 from .pool import Pool, WorkerError, WorkerTimeout
 from .taskfile import action_order, hexmask, write_task
@@ -24,6 +23,7 @@ from .taskfile import action_order, hexmask, write_task
 BINARY = "proassist-planner"
 MODES = ("optimal", "satisficing")
 GRACE_S = 2.0  # the worker enforces the limit itself; the parent waits this much longer
+NO_LIMIT_S = 1e6  # "no time limit" for the parent's wait: select() refuses much longer timeouts
 
 
 class PlannerNotBuilt(RuntimeError):
@@ -100,7 +100,7 @@ class NativePlanner(ConformantPlanner):
     def _query(self, body: str) -> tuple:
         self._next_id += 1
         text = f"query {self._next_id} {_limit_options(self.mode, self.limits)}\n{body}end\n"
-        timeout = (self.limits.time_s or 1e9) * 1.1 + GRACE_S
+        timeout = (self.limits.time_s or NO_LIMIT_S) * 1.1 + GRACE_S
         return text, timeout
 
     def _answer(self, reply) -> PlanResult:
@@ -118,35 +118,19 @@ class NativePlanner(ConformantPlanner):
     def _solve(self, belief: frozenset) -> PlanResult:
         return self._answer(self.pool.run([self._query(self._states_body(belief))])[0])
 
-    def solve_many(self, beliefs: list) -> list:
-        """Answer in parallel over the pool; cached beliefs are not sent again."""
-        keys = [self.project(b) for b in beliefs]
-        todo = list(dict.fromkeys(k for k in keys if k not in self.cache))
-        replies = self.pool.run([self._query(self._states_body(k)) for k in todo])
-        fresh = {}
-        for k, reply in zip(todo, replies):
-            result = fresh[k] = self._answer(reply)
-            result.stats.setdefault("belief_size", len(k))
-            if result.status != FAILED:  # a crashed worker may do better next time
-                self.cache[k] = result
-        self.queries += len(keys)
-        self.cache_hits += len(keys) - len(todo)
-        return [fresh[k] if k in fresh else self.cache[k] for k in keys]
+    def _solve_batch(self, beliefs: list) -> list:
+        """In parallel over the pool."""
+        return [self._answer(r) for r in self.pool.run([self._query(self._states_body(b)) for b in beliefs])]
 
     def solve_init(self, init: InitialBelief) -> PlanResult:
         """Plan from the initial belief given as independent components; never listed here."""
-        m = self.mask
-        base = init.init.fixed & ~mask_of(init.init.free) & m
+        base, choices = self.project_components(init)
         comps = []
-        for comp in init.components:
-            choices = sorted({c & m for c in comp})
-            if len(choices) == 1:
-                base |= choices[0]
-                continue
+        for ch in choices:
             mask = 0
-            for c in choices:
+            for c in ch:
                 mask |= c
-            comps.append((mask, choices))
+            comps.append((mask, ch))
         lines = [f"product {len(comps)}", f"base {hexmask(base)}"]
         lines += [f"comp {hexmask(mask)} {len(ch)} " + " ".join(map(hexmask, ch)) for mask, ch in comps]
         result = self._answer(self.pool.run([self._query("\n".join(lines) + "\n")])[0])

@@ -23,7 +23,7 @@ def run_conformant(domain_path: str, problem_path: str, planner: str = DEFAULT_P
     model = load_conformant(domain_path, problem_path)
     ct = ground_conformant(model)
     init = InitialBelief(ct.init, max_belief)  # components only: B0 is listed where a planner needs it
-    with make_planner(planner, ct.task, limits, **planner_options) as p:
+    with make_planner(planner, ct.task, limits, model=model, **planner_options) as p:
         result = p.solve_init(init)
     record = {
         "status": result.status,
@@ -41,7 +41,7 @@ def run_conformant(domain_path: str, problem_path: str, planner: str = DEFAULT_P
         # too many states for the validator to list; the native planner's exact check passed
         record["valid"] = None
         record["message"] = (f"not validated independently: {init.size} states exceed --max-belief "
-                             f"{max_belief}; checked by the planner's own exact plan check")
+                             f"{max_belief}; " + (result.message or "checked by the planner's own exact plan check"))
     elif result.status == SOLVED:
         verdict = validate_conformant(model.domain, model.problem, list(result.plan), max_belief)
         if not verdict.valid:

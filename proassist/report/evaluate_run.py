@@ -11,12 +11,12 @@ from ..pddl.errors import InputError
 from ..pddl.loader import load_macopp
 from ..planners import Limits, make_planner
 from ..validate.joint import JointValidator
-from .solve_run import _finite
+from .solve_run import _finite, human_model
 
 
 def run_evaluate(problem: str, robot_plan: list, robot_domain=None, human_domain=None,
                  planner: str = "reference", limits: Limits = Limits(), max_belief: int = 1_000_000,
-                 budget: int = 15) -> dict:
+                 budget: int = 15, planner_options: dict | None = None) -> dict:
     model = load_macopp(problem, robot_domain, human_domain)
     inst = ground_macopp(model)
     b0 = InitialBelief(inst.human_init, max_belief).states()
@@ -25,7 +25,7 @@ def run_evaluate(problem: str, robot_plan: list, robot_domain=None, human_domain
     except ReplayError as exc:
         raise InputError(f"robot plan: {exc}") from None
     out = {"robot_plan": robot_plan, "steps": []}
-    with make_planner(planner, inst.task, limits) as h:
+    with make_planner(planner, inst.task, limits, model=human_model(model), **(planner_options or {})) as h:
         alone = h.solve(b0)
         out["unassisted_cost"] = _finite(alone.cost)
         before = b0

@@ -13,7 +13,7 @@ from ..belief.encode import write_conformant
 from ..belief.initial import InitialBelief
 from ..belief.update import learned, replay
 from ..ground.macopp import ground_macopp
-from ..pddl.loader import load_macopp
+from ..pddl.loader import ConformantModel, load_macopp
 from ..planners import SOLVED, UNSOLVABLE, Limits, make_planner
 from ..search.evaluation import NodeEvaluator
 from ..search.exact import ExactSearch
@@ -29,6 +29,11 @@ from .conformant_run import InvalidPlanError
 
 class PlannerLimit(RuntimeError):
     """H's unassisted problem could not be solved within the planner's limits."""
+
+
+def human_model(model) -> ConformantModel:
+    """H's planning problem at any node, lifted: her domain; objects and goal from the problem."""
+    return ConformantModel(model.human, model.problem)
 
 
 def _finite(x):
@@ -59,7 +64,7 @@ class SolveSession:
 
     def __init__(self, problem: str, robot_domain: str | None = None, human_domain: str | None = None,
                  planner: str = "reference", limits: Limits = Limits(), max_belief: int = 1_000_000,
-                 dump_dir: str | None = None):
+                 dump_dir: str | None = None, planner_options: dict | None = None):
         self.t0 = time.perf_counter()
         self.planner_name = planner
         self.model = load_macopp(problem, robot_domain, human_domain)
@@ -68,7 +73,8 @@ class SolveSession:
         self.warnings = []
         if self.inst.init_state not in self.b0:
             self.warnings.append("the true initial state is not in H's initial belief (H holds a wrong belief)")
-        self.planner = make_planner(planner, self.inst.task, limits)
+        self.planner = make_planner(planner, self.inst.task, limits, model=human_model(self.model),
+                                    **(planner_options or {}))
         self.alone = self.planner.solve(self.b0)
         if self.alone.status not in (SOLVED, UNSOLVABLE):
             self.planner.close()
@@ -104,6 +110,7 @@ class SolveSession:
             "planner_queries": h.queries,
             "planner_cache_hits": h.cache_hits,
             "planner_limits": self.evaluator.planner_limits,
+            "planner_invalid_plans": h.invalid_plans,
         }
         rec = {
             "status": "none", "reason": None, "robot_plan": [], "human_plan": list(self.alone.plan),
@@ -127,8 +134,9 @@ class SolveSession:
 def run_solve(problem: str, robot_domain: str | None = None, human_domain: str | None = None,
               planner: str = "reference", params: SearchParams = SearchParams(), exact: bool = False,
               limits: Limits = Limits(), max_belief: int = 1_000_000, dump_dir: str | None = None,
-              progress=None) -> dict:
-    with SolveSession(problem, robot_domain, human_domain, planner, limits, max_belief, dump_dir) as s:
+              progress=None, planner_options: dict | None = None) -> dict:
+    with SolveSession(problem, robot_domain, human_domain, planner, limits, max_belief, dump_dir,
+                      planner_options) as s:
         if exact:
             search = ExactSearch(s.expander(params), s.evaluator, params, progress=progress)
             best = search.run(s.root())

@@ -54,4 +54,6 @@ def print_solve(rec: dict) -> None:
     click.echo(line)
     s = rec["stats"]
     click.echo(f"nodes {s['nodes']}, evaluations {s['evaluations']}, planner queries {s['planner_queries']} "
-               f"(cache hits {s['planner_cache_hits']}, limits {s['planner_limits']})")
+               f"(cache hits {s['planner_cache_hits']}, limits {s['planner_limits']}"
+               + (f", invalid plans rejected {s['planner_invalid_plans']}" if s.get("planner_invalid_plans") else "")
+               + ")")

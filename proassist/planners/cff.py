@@ -1,0 +1,138 @@
+"""Conformant-FF as H's planner: a binary the user supplies, one process a query.
+
+This reproduces the paper's configuration (Conformant-FF run for every MCTS
+node). Each query writes H's domain and the belief as a conformant problem in
+Conformant-FF's dialect (belief/encode.py: exact, with world atoms where the
+belief is not a product) to a private folder, runs ``BINARY -o D -f P`` with the
+query's time limit, and reads the answer (cff_output.py). Every plan is run on
+every state of the queried belief with proassist's ground semantics before it
+is used; one that fails is answered ``failed`` ("invalid plan from
+Conformant-FF") and never cached.
+
+Conformant-FF is satisficing and counts steps: the cost reported is the cost of
+its plan (its length in a domain without action costs), not an optimum.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+import threading
+from concurrent.futures import ThreadPoolExecutor
+
+from ..belief.encode import encode_belief, encode_product, write_encoded
+from ..pddl.errors import InputError
+from ..pddl.loader import ConformantModel
+from .cff_output import ground_name, parse_answer
+from .cff_process import run_limited
+from .interface import FAILED, SOLVED, ConformantPlanner, Limits, PlanResult
+from .plan_check import plan_failure, product_states, sample_states
+
+ENV = "PROASSIST_CFF"
+SAMPLE_STATES = 2000  # an initial belief too large to list is checked on this many states
+
+
+class CffNotFound(InputError):
+    """No usable Conformant-FF binary: an input error (exit 2), not a crash."""
+
+
+def cff_binary(path: str | None = None) -> str:
+    """The binary to run: ``path`` (--cff), else $PROASSIST_CFF; a bare name is looked up on PATH."""
+    given = path or os.environ.get(ENV)
+    if not given:
+        raise CffNotFound(f"the cff planner needs a Conformant-FF binary: give --cff PATH or set {ENV}")
+    source = "--cff" if path else ENV
+    found = given if os.sep in given else (shutil.which(given) or given)
+    if not os.path.exists(found):
+        raise CffNotFound(f"{given}: no such file ({source})")
+    if os.path.isdir(found) or not os.access(found, os.X_OK):
+        raise CffNotFound(f"{given}: not an executable file ({source})")
+    return os.path.abspath(found)
+
+
+class CffPlanner(ConformantPlanner):
+    name = "cff"
+    optimal = False  # Conformant-FF's plans are not optimal: C_H is the length of its plan
+
+    def __init__(self, task, limits: Limits = Limits(), model: ConformantModel | None = None,
+                 binary: str | None = None, workers: int | None = None):
+        if model is None:
+            raise ValueError("the cff planner writes PDDL: make_planner('cff', ..., model=ConformantModel(...))")
+        super().__init__(task, limits)
+        self.binary = cff_binary(binary)
+        self.model = model
+        self.workers = max(1, workers or os.cpu_count() or 1)
+        self.runs = 0
+        self._lock = threading.Lock()
+        self._dir = tempfile.TemporaryDirectory(prefix="proassist-cff-")
+
+    # --- queries ------------------------------------------------------------------
+    def _solve(self, belief: frozenset) -> PlanResult:
+        return self._query(encode_belief(belief, self.task), belief)
+
+    def _solve_batch(self, beliefs: list) -> list:
+        """Several Conformant-FF processes at once, at most ``workers``."""
+        if len(beliefs) <= 1 or self.workers == 1:
+            return super()._solve_batch(beliefs)
+        with ThreadPoolExecutor(min(self.workers, len(beliefs))) as ex:
+            return list(ex.map(self._solve, beliefs))
+
+    def solve_init(self, init) -> PlanResult:
+        """The initial belief is written from its components, never listed; the plan
+        is checked on every state when there are at most ``init.cap`` of them, else
+        on a reproducible sample (and the result says so)."""
+        base, comps = self.project_components(init)
+        states = product_states(base, comps, init.cap)
+        sampled = states is None
+        if sampled:
+            states = sample_states(base, comps, SAMPLE_STATES)
+        result = self._query(encode_product(base, comps, self.task), states)
+        if sampled and result.status == SOLVED:
+            result.stats["checked_states"] = len(states)
+            result.message = (f"plan checked on a sample of {len(states)} of the {init.size} states "
+                              "of the initial belief only")
+        result.stats.setdefault("belief_size", init.size)
+        return result
+
+    def _query(self, enc, states) -> PlanResult:
+        with self._lock:
+            self.runs += 1
+            n = self.runs
+        folder = tempfile.mkdtemp(prefix=f"q{n}-", dir=self._dir.name)
+        try:
+            domain_text, problem_text = write_encoded(self.model.domain, self.model.problem, enc)
+            d, p = os.path.join(folder, "domain.pddl"), os.path.join(folder, "problem.pddl")
+            for path, text in ((d, domain_text), (p, problem_text)):
+                with open(path, "w") as fh:
+                    fh.write(text)
+            try:
+                run = run_limited([self.binary, "-o", d, "-f", p], folder, self.limits.time_s)
+            except OSError as exc:
+                return PlanResult(FAILED, message=f"cannot run Conformant-FF ({self.binary}): {exc.strerror}")
+        finally:
+            shutil.rmtree(folder, ignore_errors=True)
+        answer = parse_answer(run.stdout, run.stderr, run.returncode, run.killed)
+        stats = {"cff_time_s": round(run.seconds, 6)}
+        if answer.status != SOLVED:
+            return PlanResult(answer.status, stats=stats, message=answer.message)
+        return self._checked(answer.steps, states, stats)
+
+    def _checked(self, steps: tuple, states, stats: dict) -> PlanResult:
+        """Conformant-FF's plan in proassist's names, trusted only if it works on every state."""
+        plan = tuple(ground_name(s) for s in steps)
+        unknown = [s for s, name in zip(steps, plan) if self.task.action_named(name) is None]
+        if unknown:
+            return PlanResult(FAILED, stats=stats,
+                              message=f"Conformant-FF's plan has an action proassist does not know: {unknown[0]}")
+        why = plan_failure(self.task, states, plan)
+        if why is not None:
+            with self._lock:
+                self.invalid_plans += 1
+            stats["invalid_plan"] = 1
+            return PlanResult(FAILED, stats=stats, message=f"invalid plan from Conformant-FF: {why}")
+        cost = sum(self.task.action_named(a).cost for a in plan)
+        return PlanResult(SOLVED, plan, float(cost), stats)
+
+    def close(self) -> None:
+        self._dir.cleanup()
