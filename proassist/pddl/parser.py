@@ -99,13 +99,14 @@ class _TypedListParser:
         self.vocab = vocab
 
     def parse(self, items: list, what: str, variables: bool) -> list:
+        what = ("an " if what[0] in "aeiou" else "a ") + what
         out, pending = [], []
         i = 0
         while i < len(items):
             tok = items[i]
             if isinstance(tok, Sym) and tok == "-":
                 if not pending:
-                    raise error_at(tok, f"expected a {what} before '-'")
+                    raise error_at(tok, f"expected {what} before '-'")
                 if i + 1 >= len(items):
                     raise error_at(tok, "expected a type after '-'")
                 types = self.type_ref(items[i + 1])
@@ -113,11 +114,11 @@ class _TypedListParser:
                 pending = []
                 i += 2
                 continue
-            sym = _expect_sym(tok, f"a {what}")
+            sym = _expect_sym(tok, what)
             if variables and not sym.startswith("?"):
                 raise error_at(sym, f"expected a variable such as '?x', found '{sym}'")
             if not variables:
-                _expect_name(sym, f"a {what}")
+                _expect_name(sym, what)
             pending.append(sym)
             i += 1
         out.extend((p, (ROOT_TYPE,)) for p in pending)
@@ -250,6 +251,10 @@ def _declare_types(sec: SList, vocab: Vocabulary) -> None:
         vocab.types.setdefault(parents[0], ROOT_TYPE)
     for t in list(vocab.types):
         if t != ROOT_TYPE and not vocab.is_subtype(t, ROOT_TYPE):
+            chain = []
+            while t not in chain:  # t's ancestors loop: report a type on the loop itself
+                chain.append(t)
+                t = vocab.types[t]
             loc = vocab.where.get(("type", t), ("<domain>", 0, 0))
             raise PDDLError(f"type '{t}' is its own ancestor (cycle in :types)", *loc)
 
@@ -363,6 +368,24 @@ class _FormulaParser:
     def _term_types(self, t: str, scope: dict) -> tuple:
         return scope[t] if t.startswith("?") else (self.vocab.objects[t],)
 
+    def arguments(self, node: SList, name: str, params: tuple, scope: dict, kind: str) -> tuple:
+        """The terms of ``(name t1 ...)``, checked against ``params`` (arity, then types)."""
+        args = tuple(self.term(a, scope) for a in node[1:])
+        if len(args) != len(params):
+            raise error_at(node, f"{kind} '{name}' takes {len(params)} argument(s), found {len(args)}")
+        for arg, src, param in zip(args, node[1:], params):
+            self.check_type(arg, src, param, name, scope)
+        return args
+
+    def check_type(self, arg: str, src, param: ast.Param, name: str, scope: dict) -> None:
+        have = self._term_types(arg, scope)
+        if not self.vocab.compatible(have, param.types):
+            raise error_at(
+                src,
+                f"type mismatch: '{arg}' is of type {'/'.join(have)} but argument "
+                f"{param.name} of '{name}' needs {'/'.join(param.types)}",
+            )
+
     def atom(self, node, scope: dict) -> ast.Atom:
         node = _expect_list(node, "an atom '(PREDICATE ...)'")
         if not node:
@@ -371,19 +394,7 @@ class _FormulaParser:
         pred = self.vocab.predicates.get(pname)
         if pred is None:
             raise error_at(pname, f"undefined predicate '{pname}'")
-        args = tuple(self.term(a, scope) for a in node[1:])
-        if len(args) != len(pred.params):
-            raise error_at(
-                node, f"predicate '{pname}' takes {len(pred.params)} argument(s), found {len(args)}"
-            )
-        for arg, src, param in zip(args, node[1:], pred.params):
-            have = self._term_types(arg, scope)
-            if not self.vocab.compatible(have, param.types):
-                raise error_at(
-                    src,
-                    f"type mismatch: '{arg}' is of type {'/'.join(have)} but argument "
-                    f"{param.name} of '{pname}' needs {'/'.join(param.types)}",
-                )
+        args = self.arguments(node, str(pname), pred.params, scope, "predicate")
         return ast.Atom(str(pname), args, _loc(node))
 
     # ---------------------------------------------------------- formulas
@@ -481,9 +492,7 @@ class _FormulaParser:
         params = self.vocab.functions.get(fname)
         if params is None:
             raise error_at(fname, f"undefined function '{fname}'")
-        args = tuple(self.term(a, scope) for a in amount[1:])
-        if len(args) != len(params):
-            raise error_at(amount, f"function '{fname}' takes {len(params)} argument(s), found {len(args)}")
+        args = self.arguments(amount, str(fname), params, scope, "function")
         return ast.Increase(ast.FTerm(str(fname), args, _loc(amount)))
 
     def observe(self, node, scope: dict):
@@ -582,17 +591,14 @@ def _problem_from(exprs: list, domain_vocab: Vocabulary, file: str) -> ast.Probl
 class _GroundParser(_FormulaParser):
     """Inits and goals: ground, so arguments must be objects of fitting types."""
 
-    def atom(self, node, scope: dict) -> ast.Atom:
-        at = super().atom(node, scope)
-        pred = self.vocab.predicates[at.pred]
-        for arg, src, param in zip(at.args, node[1:], pred.params):
-            if not arg.startswith("?") and not self.vocab.fits(self.vocab.objects[arg], param.types):
-                raise error_at(
-                    src,
-                    f"type mismatch: object '{arg}' is of type {self.vocab.objects[arg]} but argument "
-                    f"{param.name} of '{at.pred}' needs {'/'.join(param.types)}",
-                )
-        return at
+    def check_type(self, arg: str, src, param: ast.Param, name: str, scope: dict) -> None:
+        super().check_type(arg, src, param, name, scope)
+        if not arg.startswith("?") and not self.vocab.fits(self.vocab.objects[arg], param.types):
+            raise error_at(
+                src,
+                f"type mismatch: object '{arg}' is of type {self.vocab.objects[arg]} but argument "
+                f"{param.name} of '{name}' needs {'/'.join(param.types)}",
+            )
 
     def section_formula(self, sec: SList, what: str):
         if len(sec) != 2:
@@ -635,9 +641,10 @@ class _GroundParser(_FormulaParser):
         if len(item) != 3 or not isinstance(item[1], SList) or not item[1] or not isinstance(item[2], Sym):
             raise error_at(item, "expected '(= (FUNCTION ARGS) NUMBER)'")
         fname = _expect_name(item[1][0], "a function name")
-        if fname != TOTAL_COST and fname not in self.vocab.functions:
+        params = () if fname == TOTAL_COST else self.vocab.functions.get(fname)
+        if params is None:
             raise error_at(fname, f"undefined function '{fname}'")
-        args = tuple(self.term(a, {}) for a in item[1][1:])
+        args = self.arguments(item[1], str(fname), params, {}, "function")
         init.fvalues[(str(fname), args)] = _number(item[2])
 
 
