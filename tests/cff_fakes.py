@@ -1,10 +1,11 @@
-"""Stand-ins for a Conformant-FF binary (small shell scripts) and a way to see
-whether any process a test started is still running."""
+"""Stand-ins for a Conformant-FF binary (small shell scripts, the compatible mode's
+wrapper) and a way to see whether any process a test started is still running."""
 
 from __future__ import annotations
 
 import os
 import pathlib
+import sys
 import uuid
 
 TAG = "PROASSIST_TEST_TAG"
@@ -16,6 +17,12 @@ def fake_binary(folder: pathlib.Path, script: str, name: str = "cff") -> str:
     path.write_text("#!/bin/sh\n" + script)
     path.chmod(0o755)
     return str(path)
+
+
+def compat_wrapper(folder: pathlib.Path) -> str:
+    """``PATH -o D -f P`` as Conformant-FF's command line, answered by proassist's
+    compatible mode in this interpreter (the wrapper docs/cff-backend.md shows)."""
+    return fake_binary(folder, f'exec "{sys.executable}" -m proassist.cli conformant --cff-output "$@"\n')
 
 
 def printing(folder: pathlib.Path, stdout: str = "", stderr: str = "", code: int = 0, name: str = "cff") -> str:

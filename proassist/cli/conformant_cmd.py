@@ -36,8 +36,8 @@ from .planner_opts import cff_option, planner_options
 @click.option("--json", "as_json", is_flag=True, help="One JSON object on stdout.")
 @click.option("--plan-out", type=click.Path(dir_okay=False), help="Also write the plan here, one action a line.")
 @click.option("--cff-output", is_flag=True,
-              help="Behave like Conformant-FF (as proassist-cff does): its output format and exit codes "
-                   "(0 plan or proven unsolvable, 1 goal simplified or syntax error); native planner.")
+              help="Behave like Conformant-FF: its output format and exit codes (0 plan or proven unsolvable, "
+                   "1 goal simplified or syntax error); native planner, satisficing unless --mode optimal.")
 @guarded
 def conformant(files, domain_opt, problem_opt, planner, cff, mode, workers, time_limit, max_expansions, max_belief,
                as_json, plan_out, cff_output):

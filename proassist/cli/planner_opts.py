@@ -7,7 +7,7 @@ import click
 from ..pddl.errors import InputError
 
 CFF_HELP = ("Conformant-FF binary for --planner cff (default: $PROASSIST_CFF); "
-            "'proassist-cff' is proassist's own stand-in.")
+            "see docs/cff-backend.md for proassist's own stand-in.")
 
 
 def cff_option(fn):

@@ -1,19 +1,19 @@
-"""A Conformant-FF-compatible mode: ``proassist-cff -o DOMAIN -f PROBLEM`` (and
-``proassist conformant --cff-output``) read what Conformant-FF reads and print
-what it prints, with the same exit codes, so the cff backend can be run against
-a real planner process when the original binary is not at hand.
+"""The Conformant-FF-compatible mode, ``proassist conformant --cff-output -o DOMAIN
+-f PROBLEM``: it reads what Conformant-FF reads and prints what it prints, with the
+same exit codes, so the cff backend can be run against a real planner process when
+the original binary is not at hand (docs/cff-backend.md: a two-line wrapper script).
 
 It plans with the native planner, satisficing by default (like Conformant-FF)
 or optimal on request, under proassist's semantics: unlike Conformant-FF, an
 action that adds and deletes the same fact leaves it true (docs/cff-backend.md).
-Like Conformant-FF it prints everything at the end, has no time limit unless
-given one, and reports syntax errors on stderr with exit status 1.
+Like Conformant-FF it prints everything at the end and reports syntax errors on
+stderr with exit status 1. Unlike it, it stops at the command's --time-limit and
+then prints nothing on stdout and exits 3 (the backend kills a run at its own
+limit first, and reads either as a limit).
 """
 
 from __future__ import annotations
 
-import argparse
-import os
 import sys
 import time
 
@@ -51,33 +51,6 @@ def cff_compatible(domain_path: str, problem_path: str, mode: str = "satisficing
     if result.status == UNSOLVABLE:
         sys.stdout.write(format_unsolvable(stats))
         return 0
-    sys.stderr.write(f"proassist-cff: no answer: {result.status} {result.message}\n")
+    sys.stderr.write(f"proassist conformant --cff-output: no answer: {result.status} {result.message}\n")
     return GIVE_UP
 
-
-def main(argv: list | None = None) -> None:
-    """The ``proassist-cff`` console script: Conformant-FF's command line. (Here, not
-    in cli/, so that it starts without loading click and the search: it runs once
-    for every query.)"""
-    ap = argparse.ArgumentParser(prog="proassist-cff", description=__doc__.split("\n\n")[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("-o", dest="domain", required=True, metavar="DOMAIN", help="operator (domain) file")
-    ap.add_argument("-f", dest="problem", required=True, metavar="PROBLEM", help="fact (problem) file")
-    ap.add_argument("-p", dest="path", default="", metavar="DIR", help="folder the two files are in")
-    ap.add_argument("--optimal", action="store_true", help="optimal plans (A*) instead of satisficing ones")
-    ap.add_argument("--time-limit", type=float, default=None, metavar="S", help="give up after S seconds")
-    args = ap.parse_args(argv)
-    domain, problem = (os.path.join(args.path, f) for f in (args.domain, args.problem))
-    try:
-        code = cff_compatible(domain, problem, "optimal" if args.optimal else "satisficing", args.time_limit)
-    except KeyboardInterrupt:
-        code = 130  # the statuses of cli/exits.py
-    except Exception as exc:  # a bug: a message and the internal-error status, never a trace
-        sys.stderr.write(f"proassist-cff: internal error: {type(exc).__name__}: {exc}\n")
-        code = 70
-    sys.stdout.flush()
-    sys.exit(code)
-
-
-if __name__ == "__main__":
-    main()
