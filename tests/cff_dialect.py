@@ -4,10 +4,11 @@ parser that normalises (flattens a nested when, say) cannot hide a violation."""
 
 from __future__ import annotations
 
+from helpers import state_atoms
 from proassist.belief.encode import WORLD_PREFIX
 from proassist.belief.initial import InitialBelief
 from proassist.ground.conformant import ground_conformant
-from proassist.ground.task import iter_bits, mask_of
+from proassist.ground.task import mask_of
 from proassist.pddl import parse_domain, parse_problem
 from proassist.pddl.loader import ConformantModel
 from proassist.pddl.sexpr import SList, parse_sexprs
@@ -72,17 +73,16 @@ def dialect_violations(domain_text: str, problem_text: str) -> list:
 
 
 def read_back(domain_text: str, problem_text: str):
-    """(ground task, InitialBelief) of written text, through our own parser and grounder."""
+    """(problem, ground task, InitialBelief) of written text, through our own parser and grounder."""
     d = parse_domain(domain_text, "written-domain.pddl")
     p = parse_problem(problem_text, d.vocab, "written-problem.pddl")
     ct = ground_conformant(ConformantModel(d, p))
-    return ct.task, InitialBelief(ct.init, 10**7)
+    return p, ct.task, InitialBelief(ct.init, 10**7)
 
 
 def atoms_of(task, state: int) -> frozenset:
     """The state's true atoms, static facts included, the writer's world atoms left out."""
-    out = {task.atoms[i] for i in iter_bits(state) if not task.atoms[i][0].startswith(WORLD_PREFIX)}
-    return frozenset(out | set(task.static_facts))
+    return frozenset(a for a in state_atoms(task, state) if not a[0].startswith(WORLD_PREFIX))
 
 
 class ComponentAtoms:

@@ -186,7 +186,7 @@ echo; echo "best first search space empty! problem proven unsolvable."; echo; ec
     assert "(:domain toy-h)" in sent[0][2]  # H's domain's name, not the robot's that p.pddl names
     for task, belief, problem_text, domain_text in sent:
         assert dialect_violations(domain_text, problem_text) == []
-        task2, ib2 = read_back(domain_text, problem_text)
+        _, task2, ib2 = read_back(domain_text, problem_text)
         mask = relevant_mask(task)
         want = {atoms_of(task, s & mask) for s in belief}
         assert {atoms_of(task2, s) for s in ib2.states()} == want

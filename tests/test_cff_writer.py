@@ -11,19 +11,15 @@ tests/test_writer.py, which round-trips a sample of instances and subsets):
 
 from __future__ import annotations
 
-import functools
-
 import pytest
 
 from cff_dialect import ComponentAtoms, atoms_of, dialect_violations, read_back
 from conftest import BENCH
+from helpers import bench_instances, cff_files, grounded, instance_id
 from proassist.belief.encode import encode_belief, encode_product, write_conformant, write_encoded
-from proassist.belief.initial import InitialBelief
-from proassist.ground.conformant import ground_conformant
 from proassist.ground.task import mask_of
-from proassist.pddl.loader import load_conformant
 
-INSTANCES = sorted(str(p.parent.relative_to(BENCH)) for p in BENCH.glob("*/*/problem.pddl"))
+INSTANCES = [instance_id(f) for f in bench_instances()]
 LISTED = 2000
 # Our reader's B0 enumeration takes seconds per thousand world clauses (blocksworld's
 # beliefs are no product: one world atom per state, a clause per world and fluent);
@@ -32,20 +28,14 @@ REREAD_CLAUSES = 1000
 DIALECT_CLAUSES = 10_000
 
 
-@functools.lru_cache(maxsize=None)
-def grounded(inst):
-    model = load_conformant(str(BENCH / inst / "domain.pddl"), str(BENCH / inst / "problem.pddl"))
-    ct = ground_conformant(model)
-    return model, ct.task, InitialBelief(ct.init, 10**7)
-
-
 def test_the_bench_is_all_there():
     assert len(INSTANCES) == 122  # bench/conformant/README.md
 
 
 @pytest.mark.parametrize("inst", INSTANCES)
 def test_b0_written_from_components_reads_back_the_same(inst):
-    model, task, ib = grounded(inst)
+    model, ct, ib = grounded(*cff_files(BENCH / inst))
+    task = ct.task
     base = ib.init.fixed & ~mask_of(ib.init.free)
     enc = encode_product(base, ib.components, task)
     if len(enc.ors) > DIALECT_CLAUSES:
@@ -54,7 +44,7 @@ def test_b0_written_from_components_reads_back_the_same(inst):
     assert dialect_violations(dt, pt) == []
     if len(enc.ors) > REREAD_CLAUSES:
         return
-    task2, ib2 = read_back(dt, pt)
+    _, task2, ib2 = read_back(dt, pt)
     assert ib2.size == ib.size
     for comp in ib2.components:  # world atoms never tell apart two states that are the same
         assert len({atoms_of(task2, c) for c in comp}) == len(comp)
@@ -69,7 +59,8 @@ def test_b0_written_from_components_reads_back_the_same(inst):
 
 @pytest.mark.parametrize("inst", INSTANCES)
 def test_listed_b0_reads_back_the_same(inst):
-    model, task, ib = grounded(inst)
+    model, ct, ib = grounded(*cff_files(BENCH / inst))
+    task = ct.task
     if ib.size > LISTED:
         pytest.skip(f"{ib.size} states: compared from its components above")
     states = ib.states()
@@ -78,7 +69,7 @@ def test_listed_b0_reads_back_the_same(inst):
         pytest.skip(f"{len(enc.ors)} clauses: too large to re-read in the test budget")
     dt, pt = write_conformant(model.domain, model.problem, task, states)
     assert dialect_violations(dt, pt) == []
-    task2, ib2 = read_back(dt, pt)
+    _, task2, ib2 = read_back(dt, pt)
     again = ib2.states()
     assert len(again) == len(states)
     assert {atoms_of(task2, s) for s in again} == {atoms_of(task, s) for s in states}

@@ -9,82 +9,26 @@ import random
 
 import pytest
 
+from cff_dialect import atoms_of, dialect_violations, read_back
 from conftest import BENCH, REPO
 from helpers import belief_atoms, cff_files, grounded, ipc_files
-from proassist.belief.encode import WORLD_PREFIX, encode_belief, write_conformant
+from proassist.belief.encode import encode_belief, write_conformant
 from proassist.belief.initial import InitialBelief
 from proassist.belief.update import replay
 from proassist.ground.conformant import ground_conformant
 from proassist.ground.macopp import ground_macopp
-from proassist.pddl import ast, parse_domain, parse_problem
+from proassist.pddl import parse_domain, parse_problem
 from proassist.pddl.loader import ConformantModel, load_macopp
-from proassist.pddl.sexpr import SList, parse_sexprs
-
-# What Conformant-FF accepts (pddl/writer.py's docstring: measured on the original planner).
-CFF_ALLOWED = {":strips", ":negation", ":equality", ":typing", ":conditional-effects",
-               ":disjunctive-preconditions", ":existential-preconditions", ":universal-preconditions",
-               ":quantified-preconditions", ":adl"}
-
-
-def read_back(domain_text: str, problem_text: str):
-    d = parse_domain(domain_text, "written-domain.pddl")
-    p = parse_problem(problem_text, d.vocab, "written-problem.pddl")
-    ct = ground_conformant(ConformantModel(d, p))
-    return d, p, ct.task, InitialBelief(ct.init, 10**7).states()
-
-
-def without_worlds(belief: set) -> set:
-    return {frozenset(a for a in s if not a[0].startswith(WORLD_PREFIX)) for s in belief}
 
 
 def round_trip(domain, problem, task, states):
     dt, pt = write_conformant(domain, problem, task, states)
-    check_dialect(dt, pt)
-    _, p2, task2, states2 = read_back(dt, pt)
-    assert without_worlds(belief_atoms(task2, states2)) == belief_atoms(task, states)
+    assert dialect_violations(dt, pt) == []
+    p2, task2, ib2 = read_back(dt, pt)
+    states2 = ib2.states()
+    assert {atoms_of(task2, s) for s in states2} == belief_atoms(task, states)
     assert len(states2) == len(states)  # one world atom per state at most: no duplicates hide
     return p2
-
-
-# ---------------------------------------------------------- the dialect
-def _effects_have_nested_when(eff, inside=False) -> bool:
-    if isinstance(eff, ast.When):
-        return inside or _effects_have_nested_when(eff.effect, True)
-    if isinstance(eff, ast.EAnd):
-        return any(_effects_have_nested_when(e, inside) for e in eff.parts)
-    if isinstance(eff, ast.EForall):
-        return _effects_have_nested_when(eff.effect, inside)
-    return False
-
-
-def _section(tree, key):
-    for sec in tree[0][2:]:
-        if isinstance(sec, SList) and sec and sec[0] == key:
-            return sec
-    return None
-
-
-def check_dialect(domain_text: str, problem_text: str) -> None:
-    dtree, ptree = parse_sexprs(domain_text), parse_sexprs(problem_text)
-    reqs = _section(dtree, ":requirements")
-    assert reqs is not None and set(reqs[1:]) <= CFF_ALLOWED, reqs
-    assert "increase" not in domain_text and ":functions" not in domain_text  # CFF counts steps
-    d = parse_domain(domain_text)
-    assert not any(_effects_have_nested_when(a.effect) for a in d.actions)
-    assert _section(ptree, ":domain")[1] == d.name
-    unknown, grouped = set(), set()
-    for item in _section(ptree, ":init")[1:]:
-        assert isinstance(item, SList) and item[0] not in ("and", "not"), item  # flat init
-        if item[0] == "unknown":
-            unknown.add(repr(item[1]))
-        elif item[0] in ("oneof", "or"):
-            for member in item[1:]:
-                if item[0] == "oneof":
-                    assert member[0] not in ("and", "or", "not"), member  # oneof of atoms
-                else:
-                    assert member[0] not in ("and", "or"), member  # or of literals
-                grouped.add(repr(member[1] if member[0] == "not" else member))
-    assert grouped <= unknown  # every oneof/or atom declared unknown
 
 
 # ------------------------------------------------------- hand-made beliefs
@@ -183,7 +127,7 @@ class TestHandMade:
         d, p, task = hand
         b0 = InitialBelief(ground_conformant(ConformantModel(d, p)).init).states()  # every atom open
         dt, pt = write_conformant(d, p, task, b0)
-        check_dialect(dt, pt)
+        assert dialect_violations(dt, pt) == []
         d2 = parse_domain(dt)
         # same ground behaviour: apply every action to every state of a belief, both ways
         t2 = ground_conformant(ConformantModel(d2, parse_problem(pt, d2.vocab))).task
