@@ -132,9 +132,9 @@ def run(*args):
 
 
 def test_solve_the_running_example_with_the_cff_backend(compat, tmp_path):
-    """The paper's configuration end to end. 1000 iterations: the fewest (in steps of
-    100, seed 0) after which the search finds an assistive plan with the native
-    planner; about 150 Conformant-FF runs here (about 40 s on 2 cores)."""
+    """The paper's configuration end to end. 1000 iterations (seed 0): with 300 the
+    search finds no assistive plan yet (with the native planner, 600 suffice); about
+    150 Conformant-FF runs, 35-40 s on 2 cores (measured 2026-12-14)."""
     r = run("solve", RUNNING, "--planner", "cff", "--cff", compat, "--iterations", "1000", "--json")
     assert r.exit_code == exits.OK, r.output
     rec = json.loads(r.stdout)

@@ -6,8 +6,9 @@ Conformant-FF's dialect (belief/encode.py: exact, with world atoms where the
 belief is not a product) to a private folder, runs ``BINARY -o D -f P`` with the
 query's time limit, and reads the answer (cff_output.py). Every plan is run on
 every state of the queried belief with proassist's ground semantics before it
-is used; one that fails is answered ``failed`` ("invalid plan from
-Conformant-FF") and never cached.
+is used (an initial belief too large to list: on a sample, and the answer says
+so); one that fails is answered ``failed`` ("invalid plan from Conformant-FF")
+and never cached.
 
 Conformant-FF is satisficing and counts steps: the cost reported is the cost of
 its plan (its length in a domain without action costs), not an optimum.
