@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from ..ground.task import Task, iter_bits
 from ..pddl import ast
 from ..pddl.writer import write_domain, write_problem
+from .update import known
 
 BLOCKING_LIMIT = 64  # at most this many missing combinations are written as clauses
 WORLD_PREFIX = "pa-world"
@@ -43,16 +44,13 @@ def encode_product(base: int, components: list, task: Task) -> EncodedBelief:
     written without listing it: each component is encoded on its own."""
     n = len(task.fluents)
     everything = (1 << n) - 1
-    known, unknown_by_comp = base, []
+    always, unknown_by_comp = base, []
     for choices in components:
-        t, f = everything, everything
-        for c in choices:
-            t &= c
-            f &= ~c
-        known |= t
+        t, f = known(choices, n)
+        always |= t
         unknown_by_comp.append((choices, everything & ~(t | f)))
     static = ["(" + " ".join((p,) + args) + ")" for p, args in task.static_facts]
-    enc = EncodedBelief(known=static + [task.fluents[i] for i in iter_bits(known)], unknown=[])
+    enc = EncodedBelief(known=static + [task.fluents[i] for i in iter_bits(always)], unknown=[])
     k = 0
     for choices, unknown_mask in unknown_by_comp:
         if not unknown_mask:
