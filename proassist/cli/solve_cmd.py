@@ -18,41 +18,53 @@ from .progress import progress_reporter
 D = SearchParams()
 
 
-def search_options(fn):
-    """The options shared by every command that runs the search (solve, batch)."""
+def search_options(fn=None, *, exclude: tuple = ()):
+    """The options shared by every command that runs the search (solve, batch).
+
+    ``@search_options(exclude=("alpha", "seed"))`` leaves out options a command
+    replaces (batch takes lists of α and seeds)."""
+    if fn is None:
+        return lambda f: search_options(f, exclude=exclude)
     opts = [
-        click.option("--budget", "-L", type=int, default=D.budget, show_default=True,
-                     help="L: R's part has k < L actions (eq. 6)."),
-        click.option("--iterations", "-m", type=int, default=D.iterations, show_default=True,
-                     help="m: MCTS iterations."),
-        click.option("--reward", type=float, default=D.reward, show_default=True, help="β: reward of a success."),
-        click.option("--failure-cost", type=float, default=D.failure_cost, show_default=True,
-                     help="φ: cost of a failure."),
-        click.option("--epsilon", type=float, default=D.epsilon, show_default=True,
-                     help="ε: weight of the cost in the backed-up value (and UCT's guard)."),
-        click.option("--exploration", "-C", type=float, default=D.exploration, show_default=True,
-                     help="C: UCT exploration constant."),
-        click.option("--best-children", "-n", type=int, default=D.best_children, show_default=True,
-                     help="n: children kept per node by the secondary search."),
-        click.option("--ranking", type=click.Choice(["best", "mean"]), default=D.ranking, show_default=True,
-                     help="Secondary search: rank children by the best value below them, or the mean."),
-        click.option("--alpha", type=float, default=D.alpha, show_default=True,
-                     help="α in J = α·k + (1−α)·C_H (eq. 3)."),
-        click.option("--seed", type=int, default=D.seed, show_default=True),
-        click.option("--count-observable-only", is_flag=True,
-                     help="k counts only the steps H observes (the paper's footnote)."),
-        click.option("--exact", is_flag=True,
-                     help="Exhaustive search with branch-and-bound: the certified optimum (small instances)."),
-        click.option("--planner", type=click.Choice(PLANNERS), default=DEFAULT_PLANNER, show_default=True,
-                     help="H's conformant planner."),
-        click.option("--query-time-limit", type=float, default=10.0, show_default=True,
-                     help="Seconds per conformant query."),
-        click.option("--time-limit", type=float, default=None, help="Seconds for R's search (default: none)."),
-        click.option("--max-belief", type=int, default=1_000_000, show_default=True),
+        _option("--budget", "-L", type=int, default=D.budget, show_default=True,
+                help="L: R's part has k < L actions (eq. 6)."),
+        _option("--iterations", "-m", type=int, default=D.iterations, show_default=True,
+                help="m: MCTS iterations."),
+        _option("--reward", type=float, default=D.reward, show_default=True, help="β: reward of a success."),
+        _option("--failure-cost", type=float, default=D.failure_cost, show_default=True,
+                help="φ: cost of a failure."),
+        _option("--epsilon", type=float, default=D.epsilon, show_default=True,
+                help="ε: weight of the cost in the backed-up value (and UCT's guard)."),
+        _option("--exploration", "-C", type=float, default=D.exploration, show_default=True,
+                help="C: UCT exploration constant."),
+        _option("--best-children", "-n", type=int, default=D.best_children, show_default=True,
+                help="n: children kept per node by the secondary search."),
+        _option("--ranking", type=click.Choice(["best", "mean"]), default=D.ranking, show_default=True,
+                help="Secondary search: rank children by the best value below them, or the mean."),
+        _option("--alpha", type=float, default=D.alpha, show_default=True,
+                help="α in J = α·k + (1−α)·C_H (eq. 3)."),
+        _option("--seed", type=int, default=D.seed, show_default=True),
+        _option("--count-observable-only", is_flag=True,
+                help="k counts only the steps H observes (the paper's footnote)."),
+        _option("--exact", is_flag=True,
+                help="Exhaustive search with branch-and-bound: the certified optimum (small instances)."),
+        _option("--planner", type=click.Choice(PLANNERS), default=DEFAULT_PLANNER, show_default=True,
+                help="H's conformant planner."),
+        _option("--query-time-limit", type=float, default=10.0, show_default=True,
+                help="Seconds per conformant query."),
+        _option("--time-limit", type=float, default=None, help="Seconds for R's search (default: none)."),
+        _option("--max-belief", type=int, default=1_000_000, show_default=True),
     ]
-    for opt in reversed(opts):
-        fn = opt(fn)
+    for dest, opt in reversed(opts):
+        if dest not in exclude:
+            fn = opt(fn)
     return fn
+
+
+def _option(*decls, **attrs) -> tuple:
+    """(the option's parameter name, its click decorator)."""
+    long = next(d for d in decls if d.startswith("--"))
+    return long[2:].replace("-", "_"), click.option(*decls, **attrs)
 
 
 def params_from(opts: dict) -> SearchParams:

@@ -80,6 +80,10 @@ def run_solve(problem: str, robot_domain: str | None = None, human_domain: str |
             search = UtilityTreeSearch(expander, evaluator, params, progress=progress)
             best = best_node(search.run(root), params)
             iterations = search.iterations
+        size = {  # what the run's time grows with (batch reports plot it)
+            "b0": len(b0), "b0_projected": len(h.project(b0)), "robot_actions": len(inst.robot),
+            "human_actions": len(inst.task.actions), "fluents": len(inst.task.fluents),
+        }
         stats = {
             "nodes": expander.generated,
             "evaluations": evaluator.evaluations,
@@ -94,6 +98,7 @@ def run_solve(problem: str, robot_domain: str | None = None, human_domain: str |
         "iterations": iterations, "time_s": None, "steps": [], "valid": False,
         "budget": params.budget, "planner": planner, "search": "exact" if exact else "mcts",
         "seed": params.seed, "stats": stats, "warnings": warnings,
+        "domain": model.problem.domain_name, "size": size,
     }
     if exact:
         record["certified"] = search.complete

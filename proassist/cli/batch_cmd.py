@@ -1,0 +1,132 @@
+"""``proassist batch``: every problem × α × seed of a suite, into a results file."""
+
+from __future__ import annotations
+
+import os
+import re
+import shlex
+import signal
+import sys
+
+import click
+from click.core import ParameterSource
+
+from ..report.batch import Batch, BatchRun, expand_suite, settings_of
+from ..report.executors import make_executor
+from ..report.results import key_text, latest_per_key
+from . import exits
+from .guard import guarded
+from .progress import progress_reporter
+from .solve_cmd import params_from, search_options
+
+SHOWN_FAILURES = 10
+
+
+class NumberList(click.ParamType):
+    """Comma-separated numbers; integers also as ranges (``0-4``)."""
+
+    name = "LIST"
+
+    def __init__(self, kind, low=None, high=None):
+        self.kind, self.low, self.high = kind, low, high
+
+    def convert(self, value, param, ctx):
+        if isinstance(value, tuple):
+            return value
+        items = []
+        for part in str(value).split(","):
+            part = part.strip()
+            span = re.fullmatch(r"(\d+)-(\d+)", part) if self.kind is int else None
+            try:
+                items += list(range(int(span[1]), int(span[2]) + 1)) if span else [self.kind(part)]
+            except ValueError:
+                self.fail(f"{part!r} is not a {'number' if self.kind is float else 'whole number'}", param, ctx)
+        bad = [x for x in items if (self.low is not None and x < self.low) or (self.high is not None and x > self.high)]
+        if bad or not items:
+            self.fail(f"give values in [{self.low}, {self.high}]" if bad else "give at least one value", param, ctx)
+        return tuple(dict.fromkeys(items))
+
+
+@click.command()
+@click.argument("suite", nargs=-1, required=True, type=click.Path(exists=True))
+@click.option("--alpha", "alphas", type=NumberList(float, 0, 1), default="0.5", show_default=True,
+              help="Values of α in J = α·k + (1−α)·C_H, e.g. 0,0.25,0.5,0.75,1.")
+@click.option("--seeds", type=NumberList(int, 0), default="0", show_default=True, help="Seeds, e.g. 0,1,2 or 0-9.")
+@search_options(exclude=("alpha", "seed"))
+@click.option("--out", "-o", type=click.Path(dir_okay=False), default="results.jsonl", show_default=True,
+              help="Results file (JSON lines); runs already in it are skipped.")
+@click.option("--jobs", "-j", type=click.IntRange(min=1), default=os.cpu_count() or 1, show_default="cores",
+              help="Runs at a time (local executor).")
+@click.option("--run-time-limit", type=click.FloatRange(min=0, min_open=True), default=None,
+              help="Seconds per run, start to end; a run that takes longer is killed and recorded as a timeout.")
+@click.option("--retry-failed", is_flag=True, help="Rerun the runs recorded as error or timeout.")
+@click.option("--executor", type=click.Choice(["local", "dask"]), default="local", show_default=True,
+              help="local: a process per run on this machine; dask: on the cluster at --scheduler.")
+@click.option("--scheduler", metavar="ADDRESS", help="Dask scheduler, e.g. tcp://10.0.0.5:8786.")
+@guarded
+def batch(suite, alphas, seeds, out, jobs, run_time_limit, retry_failed, executor, scheduler, **opts):
+    """Solve every problem of SUITE (files, or folders of problems) for every α and seed.
+
+    Each finished run is appended to --out at once as one JSON line: the keys of
+    `solve --json` plus problem, alpha and seed. A crash or Ctrl-C loses no finished
+    run; running the same command again does the rest. Search options are those of
+    `solve` and apply to every run.
+
+    Exit codes: 0 every run finished (found or none), 5 some runs ended in an error
+    or a timeout (their lines say why), 2 bad input, 130 interrupted.
+    """
+    signal.signal(signal.SIGTERM, _interrupt)  # `kill` and `timeout` stop the runs too, like Ctrl-C
+    # α and seed vary per run (settings_of leaves them out)
+    settings = settings_of(params_from({**opts, "alpha": 0.0, "seed": 0}), opts["planner"], opts["exact"],
+                           opts["query_time_limit"], opts["max_belief"])
+    plan = BatchRun(Batch(tuple(expand_suite(suite)), alphas, seeds, settings), out, retry_failed)
+    if plan.outcome.repaired:
+        click.echo(f"warning: {out} ended in a partial line (a write cut short); removed it, its run is redone",
+                   err=True)
+    runner = make_executor(executor, jobs, scheduler)
+    try:
+        with progress_reporter(len(plan.pending), "batch") as tick:
+            outcome = plan.run(runner, run_time_limit, _command_line(click.get_current_context()), tick)
+    finally:
+        runner.close()
+    _summary(outcome, out, plan.results.lines)
+    sys.exit(exits.RUNS_FAILED if outcome.failed else exits.OK)
+
+
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
+def _summary(outcome, out: str, lines: list) -> None:
+    counts = ", ".join(f"{s} {n}" for s, n in sorted(outcome.statuses.items()))
+    text = f"batch: {outcome.finished} runs done" + (f" ({counts})" if counts else "") + f" → {out}"
+    if outcome.skipped:
+        text += f"; {outcome.skipped} of {outcome.wanted} were already there"
+    if outcome.retried:
+        text += f"; {outcome.retried} failed runs rerun"
+    click.echo(text, err=True)
+    if outcome.failed:
+        final = latest_per_key(lines)
+        click.echo(f"{len(outcome.failed)} runs failed (--retry-failed reruns them):", err=True)
+        for key in outcome.failed[:SHOWN_FAILURES]:
+            click.echo(f"  {key_text(key)}: {final[key]['reason']}", err=True)
+        if len(outcome.failed) > SHOWN_FAILURES:
+            click.echo(f"  … and {len(outcome.failed) - SHOWN_FAILURES} more (see {out})", err=True)
+
+
+def _command_line(ctx) -> str:
+    """The command in a canonical form: SUITE and every option given explicitly.
+    It goes into each line (``run.command``), so a report can say how it was obtained."""
+    words = ["proassist", "batch", *ctx.params["suite"]]
+    for param in ctx.command.params:
+        if not isinstance(param, click.Option) or ctx.get_parameter_source(param.name) != ParameterSource.COMMANDLINE:
+            continue
+        value = ctx.params[param.name]
+        flag = max(param.opts, key=len)
+        if param.is_flag:
+            words.append(flag)
+        elif isinstance(value, tuple):
+            words += [flag, ",".join(f"{v:g}" for v in value)]
+        else:
+            words += [flag, f"{value:g}" if isinstance(value, float) else str(value)]
+    return shlex.join(words)

@@ -1,0 +1,47 @@
+"""``proassist report``: tables and figures from a batch's results file."""
+
+from __future__ import annotations
+
+import os
+import shlex
+
+import click
+
+from ..pddl.errors import InputError
+from ..report import provenance
+from ..report.aggregate import aggregate, provenance_of
+from ..report.plots import write_plots
+from ..report.results import read_lines
+from ..report.sweep_tables import caption, markdown, write_csv
+from .guard import guarded
+
+
+@click.command()
+@click.argument("results", type=click.Path(exists=True, dir_okay=False))
+@click.option("--out", "-o", type=click.Path(file_okay=False), required=True,
+              help="Folder for report.md, results.csv and the figures (PNG and SVG).")
+@guarded
+def report(results, out):
+    """Tables (Markdown, CSV) and plots of a `proassist batch` RESULTS file.
+
+    Per problem and α, over the seeds: H's cost alone and in the joint plan, the
+    decrease, R's k, the joint length, J, iterations and time (mean and min–max),
+    and how many runs found a plan, found none, timed out or failed. Figures: H's
+    cost vs α, R's length vs α, time vs problem size. Each says how it was obtained.
+    """
+    lines, end = read_lines(results)
+    if os.path.getsize(results) != end:
+        click.echo(f"warning: {results} ends in a partial line (a batch was killed while writing); ignored",
+                   err=True)
+    if not lines:
+        raise InputError(f"{results}: no runs in the file")
+    cells, prov = aggregate(lines), provenance_of(lines)
+    os.makedirs(out, exist_ok=True)
+    write_csv(cells, os.path.join(out, "results.csv"))
+    figures = write_plots(cells, out, caption(prov))
+    written = f"{provenance.now()} on {provenance.machine()}"
+    page = markdown(cells, prov, shlex.join(["proassist", "report", results, "--out", out]), written, figures)
+    with open(os.path.join(out, "report.md"), "w") as fh:
+        fh.write(page)
+    click.echo(f"{os.path.join(out, 'report.md')}, results.csv and {len(figures)} figures (PNG, SVG) "
+               f"from {prov.runs} runs")

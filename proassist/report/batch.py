@@ -1,0 +1,169 @@
+"""A batch: every problem × α × seed of a suite, each run in its own process,
+each finished run appended to the results file at once (results.py).
+
+The key of a run is (problem path as given, α, seed); rerunning a batch skips the
+keys already in the file, so a crashed or interrupted batch is resumed by running
+it again. Every run of one file shares the same settings (the search parameters
+other than α and seed, the planner and its limits): a batch refuses to mix others
+in, since the report would average over them.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import os
+from collections import Counter
+
+from ..pddl.errors import InputError
+from ..search.params import SearchParams
+from .results import FAILED, ResultsWriter, failure, key_text, latest_per_key, run_key
+
+DOMAIN_FILES = ("robot-domain.pddl", "human-domain.pddl")
+
+
+def expand_suite(paths) -> list:
+    """Problem files in a fixed order: as given, a folder's ``*.pddl`` (but its
+    domains) sorted by name; each problem once."""
+    problems = []
+    for path in paths:
+        if os.path.isdir(path):
+            names = sorted(n for n in os.listdir(path) if n.endswith(".pddl") and n not in DOMAIN_FILES)
+            if not names:
+                raise InputError(f"{path}: no problem files (*.pddl other than {' and '.join(DOMAIN_FILES)})")
+            problems += [os.path.normpath(os.path.join(path, n)) for n in names]
+        elif os.path.isfile(path):
+            problems.append(os.path.normpath(path))
+        else:
+            raise InputError(f"{path}: no such file or folder")
+    return list(dict.fromkeys(problems))
+
+
+def settings_of(params: SearchParams, planner: str, exact: bool, query_time_limit: float, max_belief: int) -> dict:
+    """What every run of a batch shares (α and seed vary per run)."""
+    search = dataclasses.asdict(params)
+    del search["alpha"], search["seed"]
+    return {"search": search, "planner": planner, "exact": exact, "query_time_limit": query_time_limit,
+            "max_belief": max_belief}
+
+
+@dataclasses.dataclass(frozen=True)
+class Batch:
+    problems: tuple
+    alphas: tuple
+    seeds: tuple
+    settings: dict
+
+    def keys(self) -> list:
+        return [(p, float(a), int(s)) for p in self.problems for a in self.alphas for s in self.seeds]
+
+    def spec(self, key: tuple) -> dict:
+        """What a worker needs for one run; the path is absolute so a worker with
+        another working directory (Dask) finds the same file."""
+        problem, alpha, seed = key
+        return {"problem": problem, "path": os.path.abspath(problem), "alpha": alpha, "seed": seed,
+                "settings": self.settings}
+
+
+def execute(spec: dict) -> dict:
+    """One run (in the worker process): the solve record, or an error record for
+    bad input, a planner limit or a bug — never an exception."""
+    from ..planners import Limits
+    from .solve_run import PlannerLimit, run_solve
+
+    s = spec["settings"]
+    try:
+        params = SearchParams(**s["search"], alpha=spec["alpha"], seed=spec["seed"])
+        return run_solve(spec["path"], planner=s["planner"], params=params, exact=s["exact"],
+                         limits=Limits(time_s=s["query_time_limit"]), max_belief=s["max_belief"])
+    except PlannerLimit as exc:
+        return failure("error", f"limit: {exc}")
+    except InputError as exc:
+        return failure("error", str(exc))
+    except RecursionError:
+        return failure("error", "input nested too deeply to process")
+    except MemoryError:
+        return failure("error", "out of memory")
+    except Exception as exc:  # a bug: recorded with the run, the batch goes on
+        return failure("error", f"internal error: {type(exc).__name__}: {exc}")
+
+
+@dataclasses.dataclass
+class Outcome:
+    wanted: int  # runs in the batch
+    skipped: int  # already in the file
+    repaired: bool  # a torn last line was cut off
+    retried: int = 0  # failed lines dropped to be rerun
+    statuses: Counter = dataclasses.field(default_factory=Counter)  # of the runs done now
+    failed: list = dataclasses.field(default_factory=list)  # keys whose line is an error or timeout
+
+    @property
+    def finished(self) -> int:
+        return sum(self.statuses.values())
+
+
+class BatchRun:
+    """A batch against its results file: opening it repairs a torn last line,
+    checks the settings and works out which runs are still to do."""
+
+    def __init__(self, batch: Batch, out: str, retry_failed: bool = False):
+        self.batch, self.results = batch, ResultsWriter(out)
+        try:
+            _check_settings(self.results.lines, batch.settings, out)
+        except InputError:
+            self.results.close()
+            raise
+        self.wanted = batch.keys()
+        done = latest_per_key(self.results.lines)
+        retried = 0
+        if retry_failed:
+            retried = self.results.drop({k for k in self.wanted if k in done and done[k]["status"] in FAILED})
+            done = latest_per_key(self.results.lines)
+        self.pending = [k for k in self.wanted if k not in done]
+        self.outcome = Outcome(len(self.wanted), len(self.wanted) - len(self.pending), self.results.repaired,
+                               retried)
+
+    def run(self, executor, time_limit: float | None = None, command: str | None = None, tick=None) -> Outcome:
+        """Run the pending keys on ``executor``, appending each line as it comes;
+        ``tick(n)`` after the n-th finished run."""
+        outcome = self.outcome
+        with self.results, contextlib.closing(
+                executor.run([self.batch.spec(k) for k in self.pending], time_limit)) as finished:
+            for line in finished:
+                if command:
+                    line["run"]["command"] = command
+                self.results.append(line)
+                outcome.statuses[line["status"]] += 1
+                if tick:
+                    tick(outcome.finished)
+        final = latest_per_key(self.results.lines)
+        outcome.failed = [k for k in self.wanted if final[k]["status"] in FAILED]
+        return outcome
+
+
+def run_batch(batch: Batch, out: str, executor, time_limit: float | None = None, retry_failed: bool = False,
+              command: str | None = None) -> Outcome:
+    return BatchRun(batch, out, retry_failed).run(executor, time_limit, command)
+
+
+def _check_settings(lines: list, settings: dict, out: str) -> None:
+    for line in lines:
+        theirs = line.get("params")
+        if theirs == settings:
+            continue
+        diff = _differing(theirs or {}, settings)
+        raise InputError(
+            f"{out}: {key_text(run_key(line))} was run with other settings ({diff}); "
+            "write to another --out, or give the same options")
+
+
+def _differing(theirs: dict, ours: dict, prefix: str = "") -> str:
+    out = []
+    for name in sorted(set(theirs) | set(ours)):
+        a, b = theirs.get(name), ours.get(name)
+        if isinstance(a, dict) and isinstance(b, dict):
+            inner = _differing(a, b, prefix + name + ".")
+            out += [inner] if inner else []
+        elif a != b:
+            out.append(f"{prefix}{name}: {a!r} in the file, {b!r} now")
+    return "; ".join(out)

@@ -1,0 +1,117 @@
+"""One batch run in a child process of its own.
+
+A run that hangs, exhausts memory or crashes the interpreter takes only its child
+down: the caller kills it at the time limit and records why, and the batch goes
+on. The child is a fresh ``python -m proassist.report.isolated`` (not a
+multiprocessing fork) so it also works inside Dask workers, whose daemonic
+processes may not fork children of their own, and inherits no state from the
+batch. The spec goes in on stdin, the result line comes back on stdout.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+from . import provenance
+from .results import failure
+
+POLL_S = 0.25  # how often a waiting caller looks at its stop flag
+# Grounding visits some sets of names, whose order follows Python's per-process
+# string hashing; a fixed hash seed makes a run's result depend on its spec only,
+# on every machine and executor.
+HASH_SEED = "0"
+
+
+def run_isolated(spec: dict, time_limit: float | None = None, stop: threading.Event | None = None) -> dict | None:
+    """The result line of ``spec``, a timeout line, or an error line for a crashed
+    child; None when ``stop`` was set before the run finished (the child is killed)."""
+    t0 = time.monotonic()
+    try:
+        proc = subprocess.Popen([sys.executable, "-m", "proassist.report.isolated"], stdin=subprocess.PIPE,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                env={**os.environ, "PYTHONHASHSEED": HASH_SEED})
+    except OSError as exc:  # e.g. too many processes: this run fails, the batch goes on
+        return as_line(failure("error", f"could not start the run's process: {exc}"), spec, t0)
+    pending_input = json.dumps(spec).encode()
+    deadline = None if time_limit is None else t0 + time_limit
+    try:
+        while True:
+            wait = POLL_S if deadline is None else max(0.0, min(POLL_S, deadline - time.monotonic()))
+            try:
+                out, err = proc.communicate(pending_input, timeout=wait)
+                break
+            except subprocess.TimeoutExpired:
+                pending_input = None  # already sent: communicate() may only be given it once
+            if stop is not None and stop.is_set():
+                return None
+            if deadline is not None and time.monotonic() >= deadline:
+                line = failure("timeout", f"exceeded the run time limit of {time_limit:g} s (killed)")
+                return as_line(line, spec, t0)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    if proc.returncode == 0:
+        try:
+            return as_line(json.loads(out), spec, t0)
+        except ValueError:
+            pass
+    return as_line(failure("error", _crash_reason(proc.returncode, err)), spec, t0)
+
+
+def as_line(record: dict, spec: dict, t0: float) -> dict:
+    """The results-file line of ``spec``'s run that produced ``record`` (started at monotonic ``t0``)."""
+    line = {"problem": spec["problem"], "alpha": spec["alpha"], "seed": spec["seed"], **record}
+    line["alpha"], line["seed"] = spec["alpha"], spec["seed"]
+    line["params"] = spec["settings"]
+    line["run"] = {"finished": provenance.now(), "wall_s": round(time.monotonic() - t0, 3),
+                   "machine": provenance.machine(), "version": provenance.version()}
+    return line
+
+
+def _crash_reason(code: int, stderr: bytes) -> str:
+    if code < 0:
+        try:
+            name = signal.Signals(-code).name
+        except ValueError:
+            name = f"signal {-code}"
+        why = f"the run's process was killed by {name}" + (" (out of memory?)" if name == "SIGKILL" else "")
+    else:
+        why = f"the run's process exited with code {code}"
+    tail = stderr.decode(errors="replace").strip().splitlines()[-1:] if stderr else []
+    return why + (f": {tail[0]}" if tail else "")
+
+
+def _exit_with_parent() -> None:
+    """An orphaned child (its batch was killed) stops within a second instead of
+    finishing a run nobody will record."""
+    parent = os.getppid()
+
+    def watch():
+        while os.getppid() == parent:
+            time.sleep(0.5)
+        os._exit(1)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
+def main() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the batch's to handle: it kills us
+    _exit_with_parent()
+    spec = json.load(sys.stdin)
+    result_channel, sys.stdout = sys.stdout, sys.stderr  # nothing else may write into the result
+
+    from .batch import execute  # the search is imported only where it runs
+
+    json.dump(execute(spec), result_channel)
+    result_channel.flush()
+
+
+if __name__ == "__main__":
+    main()
