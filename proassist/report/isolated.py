@@ -26,6 +26,7 @@ POLL_S = 0.25  # how often a waiting caller looks at its stop flag
 # string hashing; a fixed hash seed makes a run's result depend on its spec only,
 # on every machine and executor.
 HASH_SEED = "0"
+PARENT_VAR = "PROASSIST_RUN_PARENT"
 
 
 def run_isolated(spec: dict, time_limit: float | None = None, stop: threading.Event | None = None) -> dict | None:
@@ -35,7 +36,7 @@ def run_isolated(spec: dict, time_limit: float | None = None, stop: threading.Ev
     try:
         proc = subprocess.Popen([sys.executable, "-m", "proassist.report.isolated"], stdin=subprocess.PIPE,
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                env={**os.environ, "PYTHONHASHSEED": HASH_SEED})
+                                env={**os.environ, "PYTHONHASHSEED": HASH_SEED, PARENT_VAR: str(os.getpid())})
     except OSError as exc:  # e.g. too many processes: this run fails, the batch goes on
         return as_line(failure("error", f"could not start the run's process: {exc}"), spec, t0)
     pending_input = json.dumps(spec).encode()
@@ -90,8 +91,9 @@ def _crash_reason(code: int, stderr: bytes) -> str:
 
 def _exit_with_parent() -> None:
     """An orphaned child (its batch was killed) stops within a second instead of
-    finishing a run nobody will record."""
-    parent = os.getppid()
+    finishing a run nobody will record. The parent's pid comes from the parent:
+    it may have died before this process got to ask for it."""
+    parent = int(os.environ.get(PARENT_VAR) or os.getppid())
 
     def watch():
         while os.getppid() == parent:

@@ -53,7 +53,7 @@ def _figure(panels: int):
 
 def _vs_alpha(cells: list, key: str, ylabel: str):
     """One panel per domain, one line per problem: the mean over seeds, bars min–max."""
-    domains = _by_domain(cells)
+    domains = _by_domain([c for c in cells if c.metrics[key] is not None])  # no panel for runs that all failed
     fig, axes = _figure(len(domains) or 1)
     markers = "osD^v<>phX*"
     for ax, (domain, group) in zip(axes, domains.items()):
@@ -118,7 +118,8 @@ def _time_vs_size(cells: list):
             axis.set_minor_formatter(NullFormatter())  # labels on narrow log ranges would collide
         ax.set_ylabel("time per run (s)")
         ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=7)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=7)
     return fig
 
 
