@@ -110,6 +110,8 @@ def test_lists_of_alphas_and_seeds_are_checked(tmp_path):
     r = batch(TOY, "--out", out, "--executor", "dask")
     assert r.exit_code == exits.BAD_INPUT and "--scheduler" in r.stderr
     assert not os.path.exists(out)
+    r = batch(TOY, "--out", "/proc/r.jsonl")
+    assert r.exit_code == exits.BAD_INPUT and "cannot write the results file" in r.stderr
 
 
 def test_a_torn_last_line_is_cut_off_and_garbage_elsewhere_is_an_error(tmp_path):
@@ -120,8 +122,8 @@ def test_a_torn_last_line_is_cut_off_and_garbage_elsewhere_is_an_error(tmp_path)
     whole = path.read_bytes()
     path.write_bytes(whole + b'{"problem": "x.pddl", "alpha": 0.5, "se')
     assert [k for k in map(run_key, read_lines(str(path))[0])] == [("x.pddl", 0.5, 0), ("x.pddl", 0.5, 1)]
-    w = ResultsWriter(str(path))
-    assert w.repaired and path.read_bytes() == whole
+    with ResultsWriter(str(path)) as w:
+        assert w.repaired and path.read_bytes() == whole
     path.write_bytes(whole.replace(b"\n", b"\nnot json\n", 1))
     with pytest.raises(InputError, match=r"r\.jsonl:2: not a result line"):
         read_lines(str(path))

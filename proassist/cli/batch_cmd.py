@@ -75,16 +75,24 @@ def batch(suite, alphas, seeds, out, jobs, run_time_limit, retry_failed, executo
     Exit codes: 0 every run finished (found or none), 5 some runs ended in an error
     or a timeout (their lines say why), 2 bad input, 130 interrupted.
     """
-    signal.signal(signal.SIGTERM, _interrupt)  # `kill` and `timeout` stop the runs too, like Ctrl-C
+    previous = signal.signal(signal.SIGTERM, _interrupt)  # `kill` and `timeout` stop the runs, like Ctrl-C
+    try:
+        _batch(suite, alphas, seeds, out, jobs, run_time_limit, retry_failed, executor, scheduler, opts)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _batch(suite, alphas, seeds, out, jobs, run_time_limit, retry_failed, executor, scheduler, opts):
     # α and seed vary per run (settings_of leaves them out)
     settings = settings_of(params_from({**opts, "alpha": 0.0, "seed": 0}), opts["planner"], opts["exact"],
                            opts["query_time_limit"], opts["max_belief"])
-    plan = BatchRun(Batch(tuple(expand_suite(suite)), alphas, seeds, settings), out, retry_failed)
-    if plan.outcome.repaired:
-        click.echo(f"warning: {out} ended in a partial line (a write cut short); removed it, its run is redone",
-                   err=True)
+    problems = tuple(expand_suite(suite))
     runner = make_executor(executor, jobs, scheduler)
     try:
+        plan = BatchRun(Batch(problems, alphas, seeds, settings), out, retry_failed)
+        if plan.outcome.repaired:
+            click.echo(f"warning: {out} ended in a partial line (a write cut short); removed it, its run is redone",
+                       err=True)
         with progress_reporter(len(plan.pending), "batch") as tick:
             outcome = plan.run(runner, run_time_limit, _command_line(click.get_current_context()), tick)
     finally:

@@ -68,8 +68,8 @@ def run_isolated(spec: dict, time_limit: float | None = None, stop: threading.Ev
 
 def as_line(record: dict, spec: dict, t0: float) -> dict:
     """The results-file line of ``spec``'s run that produced ``record`` (started at monotonic ``t0``)."""
-    line = {"problem": spec["problem"], "alpha": spec["alpha"], "seed": spec["seed"], **record}
-    line["alpha"], line["seed"] = spec["alpha"], spec["seed"]
+    line = {"problem": spec["problem"], "alpha": spec["alpha"], "seed": spec["seed"]}  # the key first
+    line.update((k, v) for k, v in record.items() if k not in line)
     line["params"] = spec["settings"]
     line["run"] = {"finished": provenance.now(), "wall_s": round(time.monotonic() - t0, 3),
                    "machine": provenance.machine(), "version": provenance.version()}

@@ -78,9 +78,13 @@ class ResultsWriter:
         self.path = path
         self.lines, end = read_lines(path) if os.path.exists(path) else ([], 0)
         self.repaired = os.path.exists(path) and os.path.getsize(path) != end
-        if self.repaired:
-            os.truncate(path, end)
-        self.fh = None
+        try:
+            if self.repaired:
+                os.truncate(path, end)
+            os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+            self.fh = open(path, "a")
+        except OSError as exc:  # before any run, not after the first one
+            raise InputError(f"{path}: cannot write the results file: {exc.strerror}") from None
 
     def drop(self, keys: set) -> int:
         """Remove the lines of ``keys`` (to rerun them), replacing the file atomically."""
@@ -93,22 +97,20 @@ class ResultsWriter:
                 fh.writelines(_text(line) for line in keep)
                 fh.flush()
                 os.fsync(fh.fileno())
+            self.fh.close()
             os.replace(tmp, self.path)
+            self.fh = open(self.path, "a")  # the new file, not the replaced one
             self.lines = keep
         return dropped
 
     def append(self, line: dict) -> None:
-        if self.fh is None:
-            self.fh = open(self.path, "a")
         self.fh.write(_text(line))
         self.fh.flush()
         os.fsync(self.fh.fileno())
         self.lines.append(line)
 
     def close(self) -> None:
-        if self.fh is not None:
-            self.fh.close()
-            self.fh = None
+        self.fh.close()
 
     def __enter__(self):
         return self

@@ -6,6 +6,7 @@ import csv
 
 from .aggregate import METRICS, STATUSES
 
+DIGITS = {"decrease_pct": 1, "iterations": 0}  # decimals shown in Markdown (the CSV keeps all)
 SIZE_KEYS = ("b0", "b0_projected", "robot_actions", "human_actions", "fluents")
 SETTING_NAMES = (  # settings key -> how the paper and `solve --help` name it
     ("budget", "L"), ("iterations", "m"), ("reward", "β"), ("failure_cost", "φ"), ("epsilon", "ε"),
@@ -60,7 +61,7 @@ def markdown(cells: list, prov, report_command: str, written: str, figures: list
                 "|---|---|---|" + "---|" * len(titles)]
         for c in group:
             counts = "/".join(str(c.counts.get(s, 0)) for s in STATUSES)
-            values = [spread_text(c.metrics[key], 1 if key == "decrease_pct" else 2) for key, _ in METRICS]
+            values = [spread_text(c.metrics[key], DIGITS.get(key, 2)) for key, _ in METRICS]
             out.append(f"| {c.problem} | {c.alpha:g} | {counts} | " + " | ".join(values) + " |")
     failures = [ln for c in cells for ln in c.failures]
     if failures:
