@@ -141,9 +141,9 @@ def test_every_run_is_a_line_with_the_solve_keys_and_the_same_answer_as_solve(tm
         assert ln["valid"] and ln["params"]["search"]["iterations"] == 300
         if ln["problem"] == TOY:  # the only help (test_search): fetch and show, J = 1 + 3α
             assert ln["k"] == 4 and ln["objective"] == pytest.approx(1 + 3 * ln["alpha"])
-    # the same run through `proassist solve` (hash seed pinned as batch pins it) gives the same record
+    # the same run through `proassist solve` gives the same record (under another hash seed than the batch's)
     solo = subprocess.run([PROASSIST, "solve", DRIVERLOG_P01, "--alpha", "1", "--seed", "1", "-m", "300", "--json"],
-                          capture_output=True, text=True, env={**os.environ, "PYTHONHASHSEED": "0"})
+                          capture_output=True, text=True, env={**os.environ, "PYTHONHASHSEED": "7"})
     rec = {"problem": DRIVERLOG_P01, **json.loads(solo.stdout)}
     mine = [ln for ln in lines if run_key(ln) == (DRIVERLOG_P01, 1.0, 1)]
     assert differences(mine, [rec], ignore=("time_s", "run", "params")) == []

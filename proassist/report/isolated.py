@@ -22,9 +22,9 @@ from . import provenance
 from .results import failure
 
 POLL_S = 0.25  # how often a waiting caller looks at its stop flag
-# Grounding visits some sets of names, whose order follows Python's per-process
-# string hashing; a fixed hash seed makes a run's result depend on its spec only,
-# on every machine and executor.
+# Results do not depend on string hashing (grounding sorts what it visits;
+# tests/test_determinism.py); the seed is pinned anyway so that a dependence
+# introduced later would show the same in every run, not as noise between runs.
 HASH_SEED = "0"
 PARENT_VAR = "PROASSIST_RUN_PARENT"
 
