@@ -68,6 +68,7 @@ def test_tables_summarise_the_lines_and_show_the_trade_off(tmp_path, results):
     assert f"| {broken} | 1 | 0/0/0/2 | - |" in page
     assert "## Runs that did not finish" in page and f"{broken}:" in page
     assert "Obtained with `proassist batch " in page and "--iterations 400" in page and "m = 400" in page
+    assert "polish = yes" in page and "guided expansion = yes" in page
     assert "This page: `proassist report " in page
 
 

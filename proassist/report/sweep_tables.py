@@ -10,7 +10,8 @@ DIGITS = {"decrease_pct": 1, "iterations": 0}  # decimals shown in Markdown (the
 SIZE_KEYS = ("b0", "b0_projected", "robot_actions", "human_actions", "fluents")
 SETTING_NAMES = (  # settings key -> how the paper and `solve --help` name it
     ("budget", "L"), ("iterations", "m"), ("reward", "β"), ("failure_cost", "φ"), ("epsilon", "ε"),
-    ("exploration", "C"), ("best_children", "n"), ("ranking", "ranking"),
+    ("exploration", "C"), ("best_children", "n"), ("ranking", "ranking"), ("polish", "polish"),
+    ("guided", "guided expansion"),
     ("count_observable_only", "k counts observable steps only"), ("time_limit", "R's search time limit (s)"),
 )
 
