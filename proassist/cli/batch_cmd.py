@@ -16,6 +16,7 @@ from ..report.executors import make_executor
 from ..report.results import key_text, latest_per_key
 from . import exits
 from .guard import guarded
+from .planner_opts import planner_options
 from .progress import progress_reporter
 from .solve_cmd import params_from, search_options
 
@@ -85,7 +86,7 @@ def batch(suite, alphas, seeds, out, jobs, run_time_limit, retry_failed, executo
 def _batch(suite, alphas, seeds, out, jobs, run_time_limit, retry_failed, executor, scheduler, opts):
     # α and seed vary per run (settings_of leaves them out)
     settings = settings_of(params_from({**opts, "alpha": 0.0, "seed": 0}), opts["planner"], opts["exact"],
-                           opts["query_time_limit"], opts["max_belief"])
+                           opts["query_time_limit"], opts["max_belief"], planner_options(opts["planner"], opts["cff"]))
     problems = tuple(expand_suite(suite))
     runner = make_executor(executor, jobs, scheduler)
     try:

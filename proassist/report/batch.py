@@ -39,12 +39,16 @@ def expand_suite(paths) -> list:
     return list(dict.fromkeys(problems))
 
 
-def settings_of(params: SearchParams, planner: str, exact: bool, query_time_limit: float, max_belief: int) -> dict:
+def settings_of(params: SearchParams, planner: str, exact: bool, query_time_limit: float, max_belief: int,
+                planner_options: dict | None = None) -> dict:
     """What every run of a batch shares (α and seed vary per run)."""
     search = dataclasses.asdict(params)
     del search["alpha"], search["seed"]
-    return {"search": search, "planner": planner, "exact": exact, "query_time_limit": query_time_limit,
-            "max_belief": max_belief}
+    settings = {"search": search, "planner": planner, "exact": exact, "query_time_limit": query_time_limit,
+                "max_belief": max_belief}
+    if planner_options:  # only when there are some (cff's binary), so older files keep matching
+        settings["planner_options"] = planner_options
+    return settings
 
 
 @dataclasses.dataclass(frozen=True)
@@ -75,7 +79,8 @@ def execute(spec: dict) -> dict:
     try:
         params = SearchParams(**s["search"], alpha=spec["alpha"], seed=spec["seed"])
         return run_solve(spec["path"], planner=s["planner"], params=params, exact=s["exact"],
-                         limits=Limits(time_s=s["query_time_limit"]), max_belief=s["max_belief"])
+                         limits=Limits(time_s=s["query_time_limit"]), max_belief=s["max_belief"],
+                         planner_options=s.get("planner_options"))
     except PlannerLimit as exc:
         return failure("error", f"limit: {exc}")
     except InputError as exc:

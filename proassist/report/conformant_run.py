@@ -24,7 +24,7 @@ def run_conformant(domain_path: str, problem_path: str, planner: str = DEFAULT_P
     model = load_conformant(domain_path, problem_path)
     ct = ground_conformant(model)
     init = InitialBelief(ct.init, max_belief)  # components only: B0 is listed where a planner needs it
-    with make_planner(planner, ct.task, limits, **planner_options) as p:
+    with make_planner(planner, ct.task, limits, model=model, **planner_options) as p:
         result = p.solve_init(init)
     record = {
         "status": result.status,
@@ -43,7 +43,8 @@ def run_conformant(domain_path: str, problem_path: str, planner: str = DEFAULT_P
             verdict = validate_conformant(model.domain, model.problem, list(result.plan), max_belief)
         except BeliefTooLarge as exc:  # even the factored check needs more worlds than allowed
             record["valid"] = None
-            record["message"] = f"not validated independently: {exc}; checked by the planner's own plan check"
+            record["message"] = (f"not validated independently: {exc}; "
+                                 + (result.message or "checked by the planner's own plan check"))
             return record
         if not verdict.valid:
             raise InvalidPlanError(f"{planner} returned an invalid plan: {verdict.message}")
