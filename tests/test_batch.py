@@ -19,6 +19,7 @@ from proassist.report.batch import expand_suite
 from proassist.report.compare import differences
 from proassist.report.results import ResultsWriter, read_lines, run_key
 
+from cff_fakes import compat_wrapper, fake_binary
 from conftest import REPO
 from test_cli_solve import SOLVE_KEYS, TOY
 
@@ -151,6 +152,23 @@ def test_every_run_is_a_line_with_the_solve_keys_and_the_same_answer_as_solve(tm
     again = batch(TOY, DRIVERLOG_P01, "--alpha", "0,1", "--seeds", "0,1", "-m", "300", "--out", str(out))
     assert again.exit_code == exits.OK and "0 runs done" in again.stderr and "8 of 8 were already there" in again.stderr
     assert out.read_bytes() == before
+
+
+def test_the_cff_planner_gets_its_binary_in_every_run(tmp_path):
+    out = tmp_path / "r.jsonl"
+    r = batch(TOY, "--planner", "cff", "--cff", str(tmp_path / "missing"), "--out", str(out))
+    assert r.exit_code == exits.BAD_INPUT and "no such file (--cff)" in r.stderr and not out.exists()
+    r = batch(TOY, "--cff", str(tmp_path / "missing"), "--out", str(out))
+    assert r.exit_code == exits.BAD_INPUT and "add --planner cff" in r.stderr
+    calls = tmp_path / "calls"
+    # proassist's Conformant-FF stand-in, counting its calls (one process per query)
+    binary = fake_binary(tmp_path, f'echo >> "{calls}"\nexec "{compat_wrapper(tmp_path)}" "$@"\n', "counting-cff")
+    r = batch(TOY, "--alpha", "1", "-m", "300", "--planner", "cff", "--cff", binary, "--out", str(out))
+    assert r.exit_code == exits.OK, r.stderr
+    (ln,) = lines_of(out)
+    assert ln["params"]["planner_options"] == {"binary": binary} and ln["planner"] == "cff"
+    assert 0 < calls.read_text().count("\n") <= ln["stats"]["planner_queries"]  # H's plans came from it
+    assert ln["valid"] and (ln["k"], ln["objective"]) == (4, pytest.approx(4.0))  # J = 1 + 3α (the toy's optimum)
 
 
 def test_other_settings_are_refused_for_an_existing_file(tmp_path):
