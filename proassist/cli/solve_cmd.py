@@ -19,8 +19,13 @@ from .progress import progress_reporter
 D = SearchParams()
 
 
-def search_options(fn):
-    """The options shared by every command that runs the search (solve, batch)."""
+def search_options(fn=None, *, exclude: tuple = ()):
+    """The options shared by every command that runs the search (solve, batch).
+
+    ``@search_options(exclude=("alpha", "seed"))`` leaves out options a command
+    replaces (batch takes lists of α and seeds)."""
+    if fn is None:
+        return lambda f: search_options(f, exclude=exclude)
     opts = [
         click.option("--budget", "-L", type=int, default=D.budget, show_default=True,
                      help="L: R's part has k < L actions (eq. 6)."),
@@ -58,6 +63,8 @@ def search_options(fn):
     ]
     for opt in reversed(opts):
         fn = opt(fn)
+    # click.option keeps the declared parameters here until @click.command reads them
+    fn.__click_params__ = [p for p in fn.__click_params__ if p.name not in exclude]
     return fn
 
 

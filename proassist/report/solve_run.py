@@ -101,6 +101,13 @@ class SolveSession:
         search.root = search.run(self.root())
         return search
 
+    def size(self) -> dict:
+        """What a run's time grows with (batch reports plot it)."""
+        inst = self.inst
+        return {"b0": len(self.b0), "b0_projected": len(self.planner.project(self.b0)),
+                "robot_actions": len(inst.robot), "human_actions": len(inst.task.actions),
+                "fluents": len(inst.task.fluents)}
+
     def record(self, best: Node | None, params: SearchParams, search, exact: bool) -> dict:
         """The solve --json record for ``best`` (validated independently)."""
         h = self.planner
@@ -120,6 +127,7 @@ class SolveSession:
             "time_s": None, "steps": [], "valid": False, "budget": params.budget,
             "planner": self.planner_name, "search": "exact" if exact else "mcts", "seed": params.seed,
             "stats": stats, "warnings": list(self.warnings),
+            "domain": self.model.problem.domain_name, "size": self.size(),
         }
         if exact:
             rec["certified"] = search.complete
