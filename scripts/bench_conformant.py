@@ -7,7 +7,7 @@ process of its own (not timed; its verdict is a column). A table per instance
 and a summary side by side with cff-reference.csv. Prints tables, asserts nothing.
 
     python scripts/bench_conformant.py [--time-limit 60] [--modes satisficing,optimal]
-        [--only DOMAIN[,DOMAIN]] [--csv OUT.csv]
+        [--only DOMAIN|INSTANCE[,...]] [--csv OUT.csv]
 """
 
 from __future__ import annotations
@@ -33,9 +33,9 @@ PROASSIST = str(pathlib.Path(sys.executable).with_name("proassist"))
 def instances(only, hard_only=False):
     cff = load_cff()
     for d in sorted(p for p in BENCH.iterdir() if p.is_dir()):
-        if only and d.name not in only:
-            continue
         for inst in sorted(p for p in d.iterdir() if p.is_dir()):
+            if only and d.name not in only and inst.name not in only:
+                continue
             ref = cff.get((d.name, inst.name), {})
             if hard_only and not (ref.get("status") == "solved" and float(ref["seconds"]) >= 1.0):
                 continue

@@ -132,8 +132,7 @@ class TestValidateConformant:
 def test_a_real_process_exits_2_without_traceback(write):
     """The real process: exit status and stderr as a shell sees them."""
     prob = write("p.pddl", (BOMB / "problem.pddl").read_text().replace("(:goal", "(:goal (armed bomb9)) (:foo", 1))
-    p = subprocess.run([sys.executable, "-c", "from proassist.cli import main; main()", "conformant",
-                        str(BOMB / "domain.pddl"), prob],
+    p = subprocess.run([sys.executable, "-m", "proassist", "conformant", str(BOMB / "domain.pddl"), prob],
                        capture_output=True, text=True, timeout=60)
     assert p.returncode == 2, p.stderr
     assert re.match(rf"^{re.escape(prob)}:\d+:\d+: ", p.stderr) and "Traceback" not in p.stderr

@@ -1,0 +1,5 @@
+"""`python -m proassist` is the `proassist` command."""
+
+from .cli import main
+
+main()
