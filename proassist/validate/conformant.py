@@ -6,6 +6,7 @@ import re
 from dataclasses import dataclass
 
 from ..pddl import ast
+from ..pddl.errors import BeliefTooLarge
 from .factored import NotFactorable, check_dependencies, factor_init, worlds_to_check
 from .lifted import LiftedModel, PlanSyntaxError, enumerate_init
 
@@ -81,11 +82,15 @@ def plan_cost(domain: ast.Domain, plan: list, cost_sum: float) -> float:
     return cost_sum if _declares_costs(domain) else float(len(plan))
 
 
+FULL_CHECK_STATES = 10_000  # up to here every state is simulated: cheap, and the simplest check
+
+
 def validate_conformant(domain: ast.Domain, problem: ast.Problem, plan: list, cap: int = 1_000_000,
                         method: str = "auto") -> Verdict:
     """Simulate ``plan`` from every state of the initial belief ("full"), or from the worlds
     the factored check needs ("factored", see :mod:`factored`); "auto": the full check up to
-    ``cap`` states, the factored one beyond."""
+    FULL_CHECK_STATES states, the factored one beyond when it needs fewer worlds (at most
+    ``cap``), else the full one up to ``cap`` states."""
     model = LiftedModel(problem.vocab, problem.init.fvalues)
     try:
         fact = factor_init(model, problem.init, cap) if method != "full" else None
@@ -93,12 +98,18 @@ def validate_conformant(domain: ast.Domain, problem: ast.Problem, plan: list, ca
         if method == "factored":
             raise
         fact = None
-    if fact is None or (method == "auto" and fact.size <= cap):
-        states, size = enumerate_init(model, problem.init, cap), None
-    else:
+    states = size = None
+    if fact is not None and (method == "factored" or fact.size > min(cap, FULL_CHECK_STATES)):
         steps = [model.parse_step(domain, s) for s in plan]
         comp_of = {a: i for i, atoms in enumerate(fact.atoms) for a in atoms}
-        states, size = worlds_to_check(fact, check_dependencies(model, steps, problem.goal, comp_of), cap), fact.size
+        try:
+            states = worlds_to_check(fact, check_dependencies(model, steps, problem.goal, comp_of), cap)
+            size = fact.size
+        except BeliefTooLarge:
+            if method == "factored" or fact.size > cap:
+                raise
+    if states is None or (method == "auto" and size is not None and len(states) >= size):
+        states, size = enumerate_init(model, problem.init, cap), None
     if not states:
         return Verdict(False, message="the initial belief is empty")
     v = simulate(model, domain, states, plan, problem.goal)
