@@ -105,9 +105,11 @@ def validate_conformant(domain: ast.Domain, problem: ast.Problem, plan: list, ca
         try:
             states = worlds_to_check(fact, check_dependencies(model, steps, problem.goal, comp_of), cap)
             size = fact.size
-        except BeliefTooLarge:
-            if method == "factored" or fact.size > cap:
+        except (BeliefTooLarge, NotFactorable) as exc:
+            if method == "factored":
                 raise
+            if fact.size > cap:  # nor can the full check list it
+                raise BeliefTooLarge(fact.size, cap, "initial belief") from exc
     if states is None or (method == "auto" and size is not None and len(states) >= size):
         states, size = enumerate_init(model, problem.init, cap), None
     if not states:

@@ -135,7 +135,8 @@ def _conjuncts(model: LiftedModel, f, b: dict):
 
 
 def _changes(model: LiftedModel, eff, b: dict, cond: frozenset, out: list, cost_reads: set):
-    """(atom, atoms the change is conditional on, conditional?) for each add/delete."""
+    """Append (atom, atoms its change is conditional on) for each add/delete of ``eff``,
+    and add to ``cost_reads`` the atoms a cost increase is conditional on."""
     if isinstance(eff, (ast.Add, ast.Del)):
         out.append((model._atom(eff.atom, b), cond))
     elif isinstance(eff, ast.EAnd):
