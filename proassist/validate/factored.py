@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 from ..pddl import ast
 from ..pddl.errors import BeliefTooLarge
-from .lifted import LiftedModel, enumerate_init
+from .lifted import LiftedModel, _ground_atoms, _propositional, enumerate_init
 
 
 class NotFactorable(Exception):
@@ -39,16 +39,9 @@ class Factoring:
 
 
 def _atoms(f, out: set) -> set:
-    if isinstance(f, ast.Atom):
-        out.add((f.pred, f.args))
-    elif isinstance(f, ast.Not):
-        _atoms(f.arg, out)
-    elif isinstance(f, (ast.And, ast.Or)):
-        for p in f.parts:
-            _atoms(p, out)
-    else:  # quantifiers or equality in an init: not split
+    if not _propositional(f):  # quantifiers or equality in an init: not split
         raise NotFactorable(type(f).__name__)
-    return out
+    return _ground_atoms(f, out)
 
 
 def factor_init(model: LiftedModel, init: ast.Init, cap: int) -> Factoring:
