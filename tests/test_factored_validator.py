@@ -15,7 +15,7 @@ from proassist.planners import Limits
 from proassist.report.conformant_run import run_conformant
 from proassist.validate.conformant import validate_conformant
 from proassist.validate.factored import factor_init
-from proassist.validate.lifted import LiftedModel
+from proassist.validate.lifted import LiftedModel, enumerate_init
 from test_validator import DOMAIN, PROBLEM, check
 
 
@@ -104,3 +104,26 @@ def test_factored_agrees_with_every_state(name):
         assert (fact.valid, fact.cost) == (full.valid, full.cost), plan
         verdicts.append(full.valid)
     assert verdicts[0]  # the planner's plan; the mutants are mostly invalid
+
+
+@pytest.mark.parametrize("name", AGREEMENT[:6])
+def test_compiled_apply_agrees_with_the_effect_semantics(name):
+    """LiftedModel.apply flattens each ground action's effect once; it must give the same
+    successor and cost as evaluating the effect tree (effect_outcomes) in every state."""
+    dom, prob = cff_files(BENCH / name)
+    rec = run_conformant(dom, prob, "native", Limits(time_s=20), validate=False, mode="satisficing")
+    m = load_conformant(dom, prob)
+    model = LiftedModel(m.problem.vocab, m.problem.init.fvalues)
+    states = enumerate_init(model, m.problem.init, 10_000)
+    steps = [model.parse_step(m.domain, s) for s in rec["plan"]]
+    checked = 0
+    for s in states[:50]:
+        for action, args in steps:
+            b = dict(zip((p.name for p in action.params), args))
+            got = model.apply(action, args, s)
+            if got is None:
+                break
+            assert [got] == model.successors(action.effect, s, b)
+            s = got[0]
+            checked += 1
+    assert checked >= len(steps)

@@ -22,6 +22,7 @@ class LiftedModel:
     def __init__(self, vocab, fvalues: dict):
         self.vocab = vocab
         self.fvalues = fvalues
+        self._cache: dict = {}  # (id(action), args) -> (action, its effect's branches)
 
     # ---------------------------------------------------------------- terms
     def _objs(self, params: tuple):
@@ -101,8 +102,63 @@ class LiftedModel:
         b = dict(zip((p.name for p in action.params), args))
         if not self.holds(action.precondition, state, b):
             return None
-        ((nxt, cost),) = self.successors(action.effect, state, b)
-        return nxt, cost
+        adds, dels, cost = set(), set(), 0.0
+        for pos, neg, conds, add, delete, c in self._branches(action, args, b):
+            if pos <= state and not (neg & state) and all(self.holds(f, state, bb) for f, bb in conds):
+                adds |= add
+                dels |= delete
+                cost += c
+        return (state - dels) | adds, cost
+
+    def _branches(self, action: ast.Action, args: tuple, b: dict) -> list:
+        """The action's effect under ``b`` as (pos, neg, other conditions, adds, dels, cost),
+        one per add, delete or increase with the when-conditions above it; computed once per
+        ground action, since a plan simulates the same step from thousands of states."""
+        key = (id(action), args)  # not the name: R's and H's domains share action names
+        if key not in self._cache:
+            out = []
+            self._flatten(action.effect, b, frozenset(), frozenset(), (), out)
+            self._cache[key] = (action, out)  # holding the action keeps its id unique
+        return self._cache[key][1]
+
+    def _flatten(self, eff, b: dict, pos: frozenset, neg: frozenset, conds: tuple, out: list) -> None:
+        if isinstance(eff, ast.Add):
+            out.append((pos, neg, conds, {self._atom(eff.atom, b)}, set(), 0.0))
+        elif isinstance(eff, ast.Del):
+            out.append((pos, neg, conds, set(), {self._atom(eff.atom, b)}, 0.0))
+        elif isinstance(eff, ast.Increase):
+            ((_, _, c),) = self.effect_outcomes(eff, frozenset(), b)
+            out.append((pos, neg, conds, set(), set(), c))
+        elif isinstance(eff, ast.EAnd):
+            for e in eff.parts:
+                self._flatten(e, b, pos, neg, conds, out)
+        elif isinstance(eff, ast.EForall):
+            for bb in self._ext(eff.params, b):
+                self._flatten(eff.effect, bb, pos, neg, conds, out)
+        elif isinstance(eff, ast.When):
+            lits = self._literals(eff.cond, b)
+            if lits is None:
+                self._flatten(eff.effect, b, pos, neg, conds + ((eff.cond, b),), out)
+            else:
+                self._flatten(eff.effect, b, pos | lits[0], neg | lits[1], conds, out)
+        else:  # unknown / oneof: several outcomes, not an action a plan can apply
+            raise ValueError(f"{type(eff).__name__} effect in a deterministic action")
+
+    def _literals(self, f, b: dict):
+        """(atoms that must hold, atoms that must not) if ``f`` is a conjunction of literals."""
+        if isinstance(f, ast.Atom):
+            return frozenset((self._atom(f, b),)), frozenset()
+        if isinstance(f, ast.Not) and isinstance(f.arg, ast.Atom):
+            return frozenset(), frozenset((self._atom(f.arg, b),))
+        if isinstance(f, ast.And):
+            pos, neg = frozenset(), frozenset()
+            for part in f.parts:
+                lits = self._literals(part, b)
+                if lits is None:
+                    return None
+                pos, neg = pos | lits[0], neg | lits[1]
+            return pos, neg
+        return None
 
     # ----------------------------------------------------------- plan steps
     def parse_step(self, domain: ast.Domain, text: str):
