@@ -48,7 +48,7 @@ def factor_init(model: LiftedModel, init: ast.Init, cap: int) -> Factoring:
     """The components of ``init`` and their solutions (each component at most ``cap``)."""
     constrained = [_atoms(f, set()) for g in init.oneofs + init.ors for f in g]
     open_atoms = set().union(*constrained, {(a.pred, a.args) for a in init.unknown})
-    parent = {a: a for a in open_atoms}
+    parent = {a: a for a in open_atoms}  # a union-find of its own: the validator shares no code with belief/
 
     def find(a):
         while parent[a] != a:
