@@ -77,12 +77,15 @@ class UtilityTreeSearch:
         guided expansion — one whose true successor is closest to R's side goal."""
         if self.side_goal_h is None:
             return untried.pop(self.rng.randrange(len(untried)))
-        s = node.state
-        robot = self.expander.inst.robot
-        dist = [self.side_goal_h(robot[i].action.apply(s)) for i in untried]
+        if node.untried_h is None:  # once per node, kept aligned with ``untried``
+            robot = self.expander.inst.robot
+            node.untried_h = [self.side_goal_h(robot[i].action.apply(node.state)) for i in untried]
+        dist = node.untried_h
         best = min(dist)
         ties = [j for j, d in enumerate(dist) if d == best]
-        return untried.pop(ties[self.rng.randrange(len(ties))])
+        j = ties[self.rng.randrange(len(ties))]
+        dist.pop(j)
+        return untried.pop(j)
 
     def _expand(self, node: Node) -> Node | None:
         untried = self._untried(node)

@@ -27,6 +27,7 @@ class Node:
     action: int | None = None  # index of the robot action that led here
     children: dict = field(default_factory=dict)  # robot action index -> Node
     untried: list | None = None  # robot action indices not expanded yet (None: not computed)
+    untried_h: list | None = None  # guided expansion: h_max to R's side goal after each untried action
     visits: int = 0
     utility: float = 0.0  # sum of backed-up values
     best_valid: float = float("-inf")  # the highest value of a valid node at or below this one
