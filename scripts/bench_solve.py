@@ -7,12 +7,11 @@
 from __future__ import annotations
 
 import argparse
-import datetime
 import glob
 import os
-import platform
 import sys
 
+from proassist.report import provenance
 from proassist.report.solve_run import run_solve
 from proassist.search.params import SearchParams
 
@@ -27,8 +26,7 @@ def main() -> int:
     args = ap.parse_args()
     problems = [p for pat in args.problems for p in sorted(glob.glob(pat)) if not p.endswith("-domain.pddl")]
     extra = {"planner": args.planner} if args.planner else {}
-    print(f"<!-- {datetime.date.today()} on {platform.node()} ({os.cpu_count()} cores); "
-          f"command: python scripts/bench_solve.py {' '.join(sys.argv[1:])} -->")
+    print(provenance.stamp(sys.argv))
     print("| problem | status | J | k | C_H alone → joint | iterations | time s | iterations/s | "
           "nodes | planner queries | cache hit rate |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")

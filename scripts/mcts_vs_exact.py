@@ -11,16 +11,15 @@ Prints a Markdown table; every figure comes from this run.
 from __future__ import annotations
 
 import argparse
-import datetime
 import glob
 import os
-import platform
 import sys
 
 import dataclasses
 import time
 
 from proassist.pddl.errors import InputError
+from proassist.report import provenance
 from proassist.report.solve_run import SolveSession, run_solve
 from proassist.search.params import SearchParams
 from proassist.search.polish import polish
@@ -42,8 +41,7 @@ def main() -> int:
     seeds = [int(s) for s in args.seeds.split(",")]
     ns = [int(n) for n in args.n.split(",")]
     extra = {"planner": args.planner} if args.planner else {}
-    print(f"<!-- {datetime.date.today()} on {platform.node()} ({os.cpu_count()} cores); "
-          f"command: python scripts/mcts_vs_exact.py {' '.join(sys.argv[1:])} -->")
+    print(provenance.stamp(sys.argv))
     print("| problem | α | exact J | certified | exact s | MCTS J (n=1, per seed) | gap | n that change J | MCTS s |")
     print("|---|---|---|---|---|---|---|---|---|")
     for path in problems:

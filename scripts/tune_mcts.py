@@ -8,13 +8,12 @@ the certified optimum of the exact search. Prints a Markdown table.
 from __future__ import annotations
 
 import argparse
-import datetime
 import itertools
 import os
-import platform
 import sys
 import time
 
+from proassist.report import provenance
 from proassist.report.solve_run import run_solve
 from proassist.search.params import SearchParams
 
@@ -35,8 +34,7 @@ def main() -> int:
     ap.add_argument("--seeds", default="0,1,2")
     args = ap.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
-    print(f"<!-- {datetime.date.today()} on {platform.node()} ({os.cpu_count()} cores); "
-          f"command: python scripts/tune_mcts.py {' '.join(sys.argv[1:])} -->")
+    print(provenance.stamp(sys.argv))
     print("| problem | exact J | C | m | ε | φ | MCTS J per seed | s per run |")
     print("|---|---|---|---|---|---|---|---|")
     for path in args.problems:

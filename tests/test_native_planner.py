@@ -101,7 +101,7 @@ def test_conditional_effects_read_the_state_before_and_deletes_come_first():
 
 
 def test_unsolvable_and_limits():
-    p, q = 1, 2
+    p = 1
     flip = GroundAction("(flip)", TRUE_DNF, (CondEffect(p, 0, 0, p), CondEffect(0, p, p, 0)))
     task = Task(["(p)", "(q)"], [("p", ()), ("q", ())], [flip], ((p, 0),))
     with make_planner("native", task, workers=1) as nat:

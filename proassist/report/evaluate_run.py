@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 
 from ..belief.initial import InitialBelief
 from ..belief.update import ReplayError, learned, replay

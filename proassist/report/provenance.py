@@ -33,3 +33,8 @@ def now() -> str:
 
 def version() -> str:
     return __version__
+
+
+def stamp(argv: list) -> str:
+    """A Markdown comment saying when, where and by which command a table was made."""
+    return f"<!-- {now()} on {machine()}, proassist {version()}; command: python {' '.join(argv)} -->"

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 from ..pddl import ast
 from ..pddl.errors import BeliefTooLarge
-from .factored import NotFactorable, check_dependencies, factor_init, worlds_to_check
+from .factored import NotFactorable, factor_init, worlds_needed
 from .lifted import LiftedModel, PlanSyntaxError, enumerate_init
 
 _STEP_PREFIX = re.compile(r"^\s*(step\s+)?\d+\s*:\s*", re.IGNORECASE)
@@ -85,6 +85,28 @@ def plan_cost(domain: ast.Domain, plan: list, cost_sum: float) -> float:
 FULL_CHECK_STATES = 10_000  # up to here every state is simulated: cheap, and the simplest check
 
 
+def _factored_worlds(model: LiftedModel, domain: ast.Domain, problem: ast.Problem, plan: list, cap: int,
+                     method: str):
+    """(worlds, |B0|) for the factored check, or None where the full check is to run."""
+    try:
+        fact = factor_init(model, problem.init, cap)
+    except NotFactorable:
+        if method == "factored":
+            raise
+        return None
+    if method == "auto" and fact.size <= min(cap, FULL_CHECK_STATES):
+        return None
+    try:
+        steps = [model.parse_step(domain, s) for s in plan]
+        return worlds_needed(model, fact, steps, problem.goal, cap), fact.size
+    except (BeliefTooLarge, NotFactorable) as exc:
+        if method == "factored":
+            raise
+        if fact.size > cap:  # nor can the full check list it
+            raise BeliefTooLarge(fact.size, cap, "initial belief") from exc
+        return None
+
+
 def validate_conformant(domain: ast.Domain, problem: ast.Problem, plan: list, cap: int = 1_000_000,
                         method: str = "auto") -> Verdict:
     """Simulate ``plan`` from every state of the initial belief ("full"), or from the worlds
@@ -92,33 +114,18 @@ def validate_conformant(domain: ast.Domain, problem: ast.Problem, plan: list, ca
     FULL_CHECK_STATES states, the factored one beyond when it needs fewer worlds (at most
     ``cap``), else the full one up to ``cap`` states."""
     model = LiftedModel(problem.vocab, problem.init.fvalues)
-    try:
-        fact = factor_init(model, problem.init, cap) if method != "full" else None
-    except NotFactorable:
-        if method == "factored":
-            raise
-        fact = None
-    states = size = None
-    if fact is not None and (method == "factored" or fact.size > min(cap, FULL_CHECK_STATES)):
-        steps = [model.parse_step(domain, s) for s in plan]
-        comp_of = {a: i for i, atoms in enumerate(fact.atoms) for a in atoms}
-        try:
-            states = worlds_to_check(fact, check_dependencies(model, steps, problem.goal, comp_of), cap)
-            size = fact.size
-        except (BeliefTooLarge, NotFactorable) as exc:
-            if method == "factored":
-                raise
-            if fact.size > cap:  # nor can the full check list it
-                raise BeliefTooLarge(fact.size, cap, "initial belief") from exc
-    if states is None or (method == "auto" and size is not None and len(states) >= size):
+    factored = None if method == "full" else _factored_worlds(model, domain, problem, plan, cap, method)
+    if factored is None or (method == "auto" and len(factored[0]) >= factored[1]):
         states, size = enumerate_init(model, problem.init, cap), None
+    else:
+        states, size = factored
     if not states:
         return Verdict(False, message="the initial belief is empty")
     v = simulate(model, domain, states, plan, problem.goal)
     if v.valid:
         v.cost = plan_cost(domain, plan, v.cost)
-    if size is not None and v.valid:
-        v.message = f"factored check: {len(states)} worlds of {size} cover every precondition, goal and cost"
     if size is not None:
         v.states = size
+        if v.valid:
+            v.message = f"factored check: {len(states)} worlds of {size} cover every precondition, goal and cost"
     return v

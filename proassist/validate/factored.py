@@ -146,9 +146,14 @@ def _changes(model: LiftedModel, eff, b: dict, cond: frozenset, out: list, cost_
         raise NotFactorable(type(eff).__name__)
 
 
-def check_dependencies(model: LiftedModel, steps: list, goal, comp_of: dict) -> set:
+def worlds_needed(model: LiftedModel, fact: Factoring, steps: list, goal, cap: int) -> list:
+    """The worlds on which simulating ``steps`` (parsed plan steps) decides every check."""
+    return worlds_to_check(fact, check_dependencies(model, steps, goal, fact), cap)
+
+
+def check_dependencies(model: LiftedModel, steps: list, goal, fact: Factoring) -> set:
     """Sets of components that some check of the plan depends on."""
-    dep: dict = {a: frozenset((c,)) for a, c in comp_of.items()}
+    dep: dict = {a: frozenset((c,)) for c, atoms in enumerate(fact.atoms) for a in atoms}
     needed = set()
 
     def deps(atoms) -> frozenset:
