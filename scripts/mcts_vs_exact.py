@@ -22,8 +22,6 @@ from proassist.pddl.errors import InputError
 from proassist.report import provenance
 from proassist.report.solve_run import SolveSession, run_solve
 from proassist.search.params import SearchParams
-from proassist.search.polish import polish
-from proassist.search.secondary import best_node
 
 
 def main() -> int:
@@ -59,9 +57,7 @@ def main() -> int:
                     search = s.mcts(params)
                     found = {}
                     for n in ns:
-                        best = best_node(search.root, dataclasses.replace(params, best_children=n))
-                        if best is not None and params.polish:  # as solve does
-                            best = polish(best, search.root, search.expander, s.evaluator, params)
+                        best = s.answer(search, dataclasses.replace(params, best_children=n))
                         found[n] = None if best is None else params.objective(best.k, best.evaluation.human_cost)
                 times.append(time.perf_counter() - t0)
                 js.append(found[ns[0]])

@@ -101,6 +101,13 @@ class SolveSession:
         search.root = search.run(self.root())
         return search
 
+    def answer(self, search: UtilityTreeSearch, params: SearchParams) -> Node | None:
+        """The secondary search's node on ``search``'s tree, polished if asked."""
+        best = best_node(search.root, params)
+        if best is not None and params.polish:
+            best = polish(best, search.root, search.expander, self.evaluator, params)
+        return best
+
     def size(self) -> dict:
         """What a run's time grows with (batch reports plot it)."""
         inst = self.inst
@@ -150,9 +157,7 @@ def run_solve(problem: str, robot_domain: str | None = None, human_domain: str |
             best = search.run(s.root())
         else:
             search = s.mcts(params, progress)
-            best = best_node(search.root, params)
-            if best is not None and params.polish:
-                best = polish(best, search.root, search.expander, s.evaluator, params)
+            best = s.answer(search, params)
         return s.record(best, params, search, exact)
 
 
