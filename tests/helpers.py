@@ -1,5 +1,5 @@
 """Helpers several test files share: the bench instances in both dialects,
-B0 as sets of atoms, the CFF reference figures."""
+B0 as sets of atoms, the CFF reference figures, a breadth-first optimum."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import pathlib
 
 from proassist.belief.initial import InitialBelief
 from proassist.ground.conformant import ground_conformant
-from proassist.ground.task import iter_bits
+from proassist.ground.task import holds, iter_bits
 from proassist.pddl import file_kind
 from proassist.pddl.loader import load_conformant
 
@@ -63,3 +63,23 @@ def cff_reference() -> dict:
             length = int(row["plan_length"]) if row["plan_length"] else None
             out[f"{row['domain']}/{row['instance']}"] = (row["status"], length)
     return out
+
+
+def bfs_length(task, b0, max_beliefs=200_000):
+    """Shortest conformant plan length by breadth-first search over beliefs (no heuristic)."""
+    start = frozenset(b0)
+    seen, frontier, depth = {start}, [start], 0
+    while frontier:
+        nxt = []
+        for b in frontier:
+            if all(holds(task.goal, s) for s in b):
+                return depth
+            for a in task.actions:
+                if all(a.applicable(s) for s in b):
+                    nb = frozenset(a.apply(s) for s in b)
+                    if nb not in seen:
+                        seen.add(nb)
+                        nxt.append(nb)
+        assert len(seen) < max_beliefs, "too large for the BFS oracle"
+        frontier, depth = nxt, depth + 1
+    return None

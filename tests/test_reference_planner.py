@@ -12,7 +12,7 @@ import time
 import pytest
 
 from conftest import BENCH
-from helpers import cff_files, cff_reference, grounded, ipc_files, state_atoms
+from helpers import bfs_length, cff_files, cff_reference, grounded, ipc_files, state_atoms
 from proassist.belief.initial import InitialBelief
 from proassist.ground.conformant import ground_conformant
 from proassist.ground.task import holds
@@ -124,26 +124,6 @@ def test_time_limit_is_kept_while_h_star_explores():
 
 
 # ------------------------------------------- an independent optimum: BFS
-def bfs_length(task, b0, max_beliefs=200_000):
-    """Shortest conformant plan length by breadth-first search over beliefs (no heuristic)."""
-    start = frozenset(b0)
-    seen, frontier, depth = {start}, [start], 0
-    while frontier:
-        nxt = []
-        for b in frontier:
-            if all(holds(task.goal, s) for s in b):
-                return depth
-            for a in task.actions:
-                if all(a.applicable(s) for s in b):
-                    nb = frozenset(a.apply(s) for s in b)
-                    if nb not in seen:
-                        seen.add(nb)
-                        nxt.append(nb)
-        assert len(seen) < max_beliefs, "too large for the BFS oracle"
-        frontier, depth = nxt, depth + 1
-    return None
-
-
 BFS_INSTANCES = ["bt/bomb_b5-t5", "blocksworld/ipc08-blocks-2", "coins/coins_p-01", "comm/comm_c-01",
                  "ring/ring2_r2", "safe/safe_safe-5", "uts/uts_k-02", "uts/uts_r-02", "dispose/dispose-02-01",
                  "emptyroom/emptyroom_d4-g2", "cube/cube_d3-g2", "logistics/logistics_p-p2-2-2"]
@@ -168,6 +148,8 @@ SOLVED_FAST = [  # each solved in about 2 s or less when measured (docs/pddl-fro
     "grid/grid_small_rnd_k2_s1", "logistics/logistics_p-p2-2-4", "logistics/logistics_p-p2-3-2",
     "logistics/logistics_p-p3-2-2", "logistics/logistics_p-p4-2-2", "ring/ring2_r6", "safe/safe_safe-10",
     "uts/uts_k-01", "uts/uts_l-03",
+    # since the landmark bound (belief_landmarks.py): 1-3 s where 60 s did not suffice before
+    "safe/safe_safe-100", "dispose/dispose-05-01", "coins/coins_p-08",
 ]
 
 
@@ -235,8 +217,8 @@ def test_blocks5_is_unsolvable_because_b0_has_cyclic_towers(dialect):
     cyclic = [s for s in states if _cycle(state_atoms(task, s))]
     assert len(states) == 1674 and len(cyclic) == 54
     assert not any(_reaches_goal(task, s) for s in cyclic)  # exhaustive search from each
-    h = HStar(task)  # exact classical distance: finite from every acyclic state
+    h = HStar(task, cap=200_000, budget=10**9)  # exact classical distance: finite from every acyclic state
     assert all(h(s) < float("inf") for s in states if s not in set(cyclic))
-    assert not h.too_large  # every value was exact (no h_max stand-in)
+    assert not h.too_large and h.budget > 0  # every value was exact (no stand-in)
     r = ReferencePlanner(task, Limits(time_s=30)).solve(states)
     assert r.status == UNSOLVABLE

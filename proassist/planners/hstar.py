@@ -4,7 +4,12 @@ The classical (fully observable) optimum from each state of a belief is a lower
 bound on the belief's conformant optimum, and the strongest one built from single
 states. It is computed by exploring every state reachable from s (up to ``cap``)
 and running Dijkstra backwards from the goal states over that closed set; every
-explored state's value is kept. Beyond the cap, h_max stands in (still admissible).
+explored state's value is kept. Where the space from s exceeds ``cap`` states, or
+once the explorations together have visited ``budget`` states, the larger of
+h_max and LM-cut stands in (both admissible; neither dominates the other here,
+see lmcut.py). The budget keeps the cost of h* bounded on tasks whose every
+state overflows the cap (bomb, uts, grid), where exploring from each state in
+turn used to eat the whole time limit before A* expanded anything.
 """
 
 from __future__ import annotations
@@ -13,30 +18,38 @@ import heapq
 
 from ..ground.task import Task, holds
 from .hmax import INF, HMax, check_deadline, max_over
+from .lmcut import LMCut
 
 DEFAULT_CAP = 200_000
+DEFAULT_BUDGET = 600_000
 
 
 class HStar:
     deadline = None  # perf_counter() time after which a computation raises DeadlineReached
 
-    def __init__(self, task: Task, cap: int = DEFAULT_CAP):
+    def __init__(self, task: Task, cap: int = DEFAULT_CAP, budget: int = DEFAULT_BUDGET):
         self.task = task
         self.cap = cap
+        self.budget = budget  # states all explorations may still visit
         self.memo: dict = {}
         self.hmax = HMax(task)
+        self.lmcut = LMCut(task)
         self.too_large: set = set()
 
     def __call__(self, s: int) -> float:
         v = self.memo.get(s)
         if v is None:
-            if s in self.too_large:
-                return self.hmax(s)
+            if s in self.too_large or self.budget <= 0:
+                return self.fallback(s)
             v = self._explore(s)
         return v
 
+    def fallback(self, s: int) -> float:
+        v = self.hmax(s)
+        return v if v == INF else max(v, self.lmcut(s))
+
     def _explore(self, s0: int) -> float:
-        if self.hmax(s0) == INF:
+        if self.fallback(s0) == INF:
             self.memo[s0] = INF
             return INF
         actions = self.task.actions
@@ -60,8 +73,10 @@ class HStar:
                         preds[t].append((s, a.cost))
                 if len(preds) > self.cap:  # its neighbours would be as large: skip them too
                     self.too_large.update(preds)
-                    return self.hmax(s0)
+                    self.budget -= len(preds)
+                    return self.fallback(s0)
             frontier = nxt
+        self.budget -= len(preds)
         goal = self.task.goal
         dist = {}
         heap = []

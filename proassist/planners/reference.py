@@ -3,9 +3,11 @@
 Small and obviously correct, it is the oracle the faster planners are tested
 against. A belief node is the frozenset of its states; an action is applicable
 when its precondition holds in every state; the goal must hold in every state.
-The heuristic is the maximum over the belief's states of their exact classical
-cost h*(s) where that state space is small, else of h_max (both admissible, see
-hstar.py and hmax.py).
+The heuristic is the larger of two admissible bounds: the maximum over the
+belief's states of their exact classical cost h*(s) where that state space is
+small, else of max(h_max, LM-cut) (hstar.py, hmax.py, lmcut.py); and the
+landmarks LM-cut finds from all the states priced together
+(belief_landmarks.py), which sees that different worlds need different actions.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import itertools
 import time
 
 from ..ground.task import holds
+from .belief_landmarks import landmark_bound
 from .hmax import INF, DeadlineReached, HMax
 from .hstar import HStar
 from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
@@ -27,6 +30,13 @@ class ReferencePlanner(ConformantPlanner):
     def __init__(self, task, limits: Limits = Limits(), heuristic: str = "hstar"):
         super().__init__(task, limits)
         self.h = HStar(task) if heuristic == "hstar" else HMax(task)
+        self.lmcut = self.h.lmcut if heuristic == "hstar" else None
+
+    def heuristic(self, b) -> float:
+        v = self.h.belief(b)
+        if v == INF or self.lmcut is None:
+            return v
+        return max(v, landmark_bound(self.lmcut, b, self.h.deadline))
 
     def _solve(self, start: frozenset) -> PlanResult:
         deadline = time.perf_counter() + self.limits.time_s if self.limits.time_s else None
@@ -40,19 +50,19 @@ class ReferencePlanner(ConformantPlanner):
     def _search(self, start: frozenset, deadline) -> PlanResult:
         task, lim = self.task, self.limits
         goal, mask = task.goal, self.mask
-        h0 = self.h.belief(start)
+        h0 = self.heuristic(start)
         if h0 == INF:
             return PlanResult(UNSOLVABLE, stats={"expanded": 0}, message="goal unreachable from some state")
         g = {start: 0.0}
+        hval = {start: h0}  # also of the dead-end beliefs, which are never stored in g
         parent = {start: None}
         tie = itertools.count()
-        heap = [(h0, h0, next(tie), start)]
+        heap = [(h0, h0, next(tie), 0.0, start)]
         expanded = 0
         while heap:
-            f, _, _, b = heapq.heappop(heap)
-            gb = g[b]
-            if gb + self.h.belief(b) < f - 1e-9:
-                continue  # stale entry
+            f, _, _, gb, b = heapq.heappop(heap)
+            if gb > g[b]:
+                continue  # stale entry: b was reached more cheaply since
             if all(holds(goal, s) for s in b):
                 return PlanResult(SOLVED, self._plan(parent, b), gb, {"expanded": expanded})
             expanded += 1
@@ -71,12 +81,14 @@ class ReferencePlanner(ConformantPlanner):
                 if ng < g.get(nb, INF):
                     if deadline is not None and time.perf_counter() > deadline:
                         return PlanResult(LIMIT, stats={"expanded": expanded}, message="time limit")
-                    hv = self.h.belief(nb)
+                    hv = hval.get(nb)
+                    if hv is None:
+                        hv = hval[nb] = self.heuristic(nb)
                     if hv == INF:
                         continue
                     g[nb] = ng
                     parent[nb] = (b, a.name)
-                    heapq.heappush(heap, (ng + hv, hv, next(tie), nb))
+                    heapq.heappush(heap, (ng + hv, hv, next(tie), ng, nb))
         return PlanResult(UNSOLVABLE, stats={"expanded": expanded}, message="search space exhausted")
 
     @staticmethod

@@ -1,0 +1,35 @@
+"""A belief's landmark bound: the cuts LM-cut finds from each of its states,
+priced together.
+
+A conformant plan is a classical plan from every state of its belief, so a
+disjunctive action landmark of one state's classical task is a landmark of the
+belief. Pricing the landmarks of all the states together by a cost partitioning
+(in turn, each landmark takes the least remaining cost among its actions, and
+each of its actions gives up that much) is admissible, since a plan pays every
+action it uses once and uses one action of every landmark. It can exceed every
+single state's estimate: in safe-n each world's one landmark is trying its own
+combination, so B0's bound is n where the best single state gives 1.
+"""
+
+from __future__ import annotations
+
+from .hmax import check_deadline
+from .lmcut import EPS, LMCut
+
+
+def landmark_bound(lmcut: LMCut, belief, deadline=None) -> float:
+    distinct = {}
+    for k, s in enumerate(belief):
+        if not k & 63:
+            check_deadline(deadline)
+        for landmark in lmcut.landmarks(s):
+            distinct[landmark] = None
+    cost = list(lmcut.action_cost)
+    total = 0.0
+    for landmark in sorted(distinct, key=len):  # small ones first: they are the tight ones
+        m = min(cost[a] for a in landmark)
+        if m > EPS:
+            total += m
+            for a in landmark:
+                cost[a] -= m
+    return total

@@ -1,0 +1,182 @@
+"""LM-cut (Helmert & Domshlak 2009) on one state, for tasks with conditional
+effects, negative conditions and disjunctive preconditions.
+
+The delete relaxation is taken over a compiled task: a fluent ``¬f`` stands for
+"f is false" wherever f occurs negated (precondition, effect condition, goal), is
+true initially when f is, and is added by every effect that deletes f — so
+negative goals such as ``(not (armed b))`` count, where h_max drops them.
+
+Each (action, precondition term, conditional effect) becomes a relaxed operator
+(pre ∪ cond → add), and the operators of one action **share its cost**: a cut
+lowers the cost of the action, not of one of its operators. That keeps the
+estimate admissible. Every cut is a disjunctive action landmark (a real plan,
+read with relaxed semantics, fires the operators of all effects whose conditions
+hold, and must cross the cut), and the costs taken by the cuts containing an
+action never sum to more than its cost; so the sum of the cuts is at most the
+cost of any plan. (Splitting conditional effects into operators with a cost of
+their own each would count one action several times and overestimate.)
+Goal terms reach an artificial goal fluent through free operators; an artificial
+always-true fluent is the precondition of operators that have none.
+"""
+
+from __future__ import annotations
+
+import heapq
+
+from ..ground.task import Task, iter_bits
+from .hmax import INF, max_over
+
+EPS = 1e-9
+
+
+class LMCut:
+    deadline = None  # perf_counter() time after which belief() raises DeadlineReached
+
+    def __init__(self, task: Task):
+        n = len(task.fluents)
+        negated = 0
+        for pos, neg in task.goal:
+            negated |= neg
+        for a in task.actions:
+            for pos, neg in a.pre:
+                negated |= neg
+            for e in a.effects:
+                negated |= e.cond_neg
+        self.neg_of = {f: n + k for k, f in enumerate(iter_bits(negated))}
+        self.negated = negated
+        self.true_fluent = n + len(self.neg_of)
+        self.goal_fluent = self.true_fluent + 1
+        self.n = self.goal_fluent + 1
+
+        def facts(pos: int, neg: int) -> tuple:
+            return tuple(iter_bits(pos)) + tuple(self.neg_of[f] for f in iter_bits(neg))
+
+        ops = {}  # (pre, add) -> action index; the same relaxed operator once per action
+        for ai, a in enumerate(task.actions):
+            for pos, neg in a.pre:
+                for e in a.effects:
+                    add = tuple(iter_bits(e.add)) + tuple(self.neg_of[f] for f in iter_bits(e.delete & negated))
+                    if add:
+                        pre = tuple(sorted(set(facts(pos | e.cond_pos, neg | e.cond_neg)))) or (self.true_fluent,)
+                        ops.setdefault((pre, add, ai), None)
+        self.action_cost = [a.cost for a in task.actions] + [0.0]  # the last: the goal operators
+        goal_action = len(task.actions)
+        for pos, neg in task.goal:
+            pre = tuple(sorted(set(facts(pos, neg)))) or (self.true_fluent,)
+            ops.setdefault((pre, (self.goal_fluent,), goal_action), None)
+        keys = list(ops)
+        self.op_pre = [k[0] for k in keys]
+        self.op_add = [k[1] for k in keys]
+        self.op_action = [k[2] for k in keys]
+        self.watch = [[] for _ in range(self.n)]
+        for o, pre in enumerate(self.op_pre):
+            for f in pre:
+                self.watch[f].append(o)
+        self.memo: dict = {}
+        self.cut_memo: dict = {}  # state -> its cuts, as frozensets of action indices
+
+    def __call__(self, s: int) -> float:
+        v = self.memo.get(s)
+        if v is None:
+            v = self.memo[s] = self._compute(s)
+        return v
+
+    def landmarks(self, s: int) -> tuple:
+        """The cuts LM-cut found from s: disjunctive action landmarks of the
+        classical task from s (action indices); empty for dead ends."""
+        if s not in self.memo:
+            self(s)
+        return self.cut_memo.get(s, ())
+
+    def belief(self, belief) -> float:
+        return max_over(self, belief)
+
+    def initial_facts(self, s: int) -> list:
+        out = list(iter_bits(s))
+        out.extend(nf for f, nf in self.neg_of.items() if not s >> f & 1)
+        out.append(self.true_fluent)
+        return out
+
+    def _compute(self, s: int) -> float:
+        init = self.initial_facts(s)
+        cost = list(self.action_cost)
+        total = 0.0
+        cuts = []
+        while True:
+            dist, pcf = self._hmax(init, cost)
+            if dist[self.goal_fluent] == INF:
+                return INF
+            if dist[self.goal_fluent] <= EPS:
+                self.cut_memo[s] = tuple(cuts)
+                return total
+            cut = self._cut(init, dist, pcf, cost)
+            actions = frozenset(self.op_action[o] for o in cut)
+            m = min(cost[a] for a in actions)
+            total += m
+            for a in actions:
+                cost[a] -= m
+            cuts.append(actions)
+
+    def _hmax(self, init: list, cost: list):
+        """h_max of every fluent under ``cost``, and each reached operator's
+        precondition choice (a precondition of maximal h_max)."""
+        dist = [INF] * self.n
+        pcf = [-1] * len(self.op_pre)
+        missing = [len(p) for p in self.op_pre]
+        heap = [(0.0, f) for f in init]
+        for f in init:
+            dist[f] = 0.0
+        done = [False] * self.n
+        op_add, op_action, watch = self.op_add, self.op_action, self.watch
+        while heap:
+            d, f = heapq.heappop(heap)
+            if done[f]:
+                continue
+            done[f] = True
+            for o in watch[f]:
+                missing[o] -= 1
+                if missing[o] == 0:
+                    pcf[o] = f  # popped last, so its distance is the largest
+                    c = d + cost[op_action[o]]
+                    for g in op_add[o]:
+                        if c < dist[g]:
+                            dist[g] = c
+                            heapq.heappush(heap, (c, g))
+        return dist, pcf
+
+    def _cut(self, init: list, dist: list, pcf: list, cost: list) -> list:
+        """The operators leaving the part reachable from the initial facts
+        without entering the goal zone (facts that reach the goal for free)."""
+        free_into = [[] for _ in range(self.n)]  # add -> operators reaching it at no cost
+        for o, p in enumerate(pcf):
+            if p >= 0 and cost[self.op_action[o]] <= EPS:
+                for g in self.op_add[o]:
+                    free_into[g].append(o)
+        goal_zone = {self.goal_fluent}
+        stack = [self.goal_fluent]
+        while stack:
+            g = stack.pop()
+            for o in free_into[g]:
+                p = pcf[o]
+                if p not in goal_zone:
+                    goal_zone.add(p)
+                    stack.append(p)
+        seen = set(init)
+        stack = list(init)
+        cut = []
+        op_add, watch = self.op_add, self.watch
+        while stack:
+            f = stack.pop()
+            for o in watch[f]:
+                if pcf[o] != f:
+                    continue
+                crosses = False
+                for g in op_add[o]:
+                    if g in goal_zone:
+                        crosses = True
+                    elif g not in seen:
+                        seen.add(g)
+                        stack.append(g)
+                if crosses:
+                    cut.append(o)
+        return cut

@@ -1,0 +1,145 @@
+"""LM-cut on one state: hand-computed values (negative goals, an action whose two
+conditional effects reach two goals at once, dead ends), and admissibility
+against the exact classical distance h* (a backward Dijkstra over the whole
+reachable state space, hstar.py) on every explored state of bench instances
+from families with conditional effects, negative conditions and disjunctions."""
+
+from __future__ import annotations
+
+import pytest
+
+from conftest import BENCH
+from helpers import bfs_length, cff_files, grounded
+from proassist.belief.initial import InitialBelief
+from proassist.ground.conformant import ground_conformant
+from proassist.pddl import parse_domain, parse_problem
+from proassist.pddl.loader import ConformantModel
+from proassist.planners.hmax import INF, HMax
+from proassist.planners.hstar import HStar
+from proassist.planners.belief_landmarks import landmark_bound
+from proassist.planners.lmcut import LMCut
+
+
+def ground(domain: str, problem: str):
+    d = parse_domain(domain)
+    ct = ground_conformant(ConformantModel(d, parse_problem(problem, d.vocab)))
+    return ct.task, sorted(InitialBelief(ct.init).states())
+
+
+BOMBS = """(define (domain bombs) (:types bomb toilet)
+  (:predicates (armed ?b - bomb) (clogged ?t - toilet))
+  (:action dunk :parameters (?b - bomb ?t - toilet) :precondition (not (clogged ?t))
+    :effect (and (when (armed ?b) (not (armed ?b))) (clogged ?t)))
+  (:action flush :parameters (?t - toilet) :effect (not (clogged ?t))))"""
+BOMBS_P = """(define (problem b3) (:domain bombs) (:objects b1 b2 b3 - bomb t1 - toilet)
+  (:init (armed b1) (armed b2) (armed b3)) (:goal (and (not (armed b1)) (not (armed b2)) (not (armed b3)))))"""
+
+TWO_AT_ONCE = """(define (domain twice) (:predicates (p) (q) (g1) (g2))
+  (:action both :effect (and (when (p) (g1)) (when (q) (g2))))
+  (:action one :effect (g1)) (:action other :effect (g2))
+  (:action spoil :effect (and (not (p)) (not (q)))))"""
+
+
+def test_negative_goals_count():
+    # three armed bombs, each needs its own dunk: h* = 3 + 2 flushes; the relaxation
+    # keeps the dunks (one landmark per bomb) and drops the flushes. h_max drops
+    # negative goals altogether.
+    task, [s] = ground(BOMBS, BOMBS_P)
+    assert LMCut(task)(s) == 3
+    assert HMax(task)(s) == 0
+    assert HStar(task)(s) == 5
+
+
+def test_operators_of_one_action_share_its_cost():
+    # 'both' reaches g1 and g2 through two conditional effects in one step: h* = 1.
+    # Pricing each effect on its own would give 2 (checked by hand). 'spoil' keeps p
+    # and q from being static, else grounding would make both effects unconditional.
+    task, [s] = ground(TWO_AT_ONCE, "(define (problem t) (:domain twice) (:init (p) (q)) (:goal (and (g1) (g2))))")
+    assert LMCut(task)(s) == 1 == HStar(task)(s)
+    task, [s] = ground(TWO_AT_ONCE, "(define (problem t) (:domain twice) (:init (p)) (:goal (and (g1) (g2))))")
+    assert LMCut(task)(s) == 2 == HStar(task)(s)
+
+
+def test_goal_true_and_dead_end():
+    task, [s] = ground(BOMBS, BOMBS_P.replace("(armed b1) (armed b2) (armed b3)", ""))
+    assert LMCut(task)(s) == 0
+    dead = """(define (domain dead) (:predicates (broken) (g))
+      (:action fix :precondition (not (broken)) :effect (g)))"""
+    task, [s] = ground(dead, "(define (problem d) (:domain dead) (:init (broken)) (:goal (g)))")
+    assert LMCut(task)(s) == INF
+
+
+def test_disjunctive_goal_takes_the_cheaper_term():
+    dom = """(define (domain dg) (:predicates (a) (b) (c))
+      (:action ma :effect (a)) (:action mb :effect (b)) (:action mc :precondition (b) :effect (c)))"""
+    task, [s] = ground(dom, "(define (problem d) (:domain dg) (:init) (:goal (or (a) (and (b) (c)))))")
+    assert LMCut(task)(s) == 1
+
+
+ADMISSIBILITY = ["bt/bomb_b5-t5", "uts/uts_k-04", "dispose/dispose-04-01", "coins/coins_p-08",
+                 "emptyroom/emptyroom_d24-g12", "cube/cube_d11-g6", "blocksworld/ipc08-blocks-4",
+                 "safe/safe_safe-30", "logistics/logistics_p-p2-2-2", "grid/grid_small_rnd_k2_s1"]
+
+
+@pytest.mark.parametrize("name", ADMISSIBILITY)
+def test_never_above_the_exact_distance(name):
+    folder = BENCH / name
+    if not folder.exists():
+        pytest.skip(f"{name} not in the bench")
+    _, ct, ib = grounded(*cff_files(folder))
+    task = ct.task
+    exact = HStar(task, cap=200_000, budget=10**7)
+    lmcut = LMCut(task)
+    states = sorted(ib.states())[:20]
+    for s in states:
+        exact(s)
+    checked = [t for t in exact.memo if exact.memo[t] < INF][:3000]
+    assert checked, "no exact value to compare with"
+    over = [t for t in checked if lmcut(t) > exact.memo[t] + 1e-9]
+    assert not over
+    # and it is not trivial: somewhere it sees more than h_max
+    hmax = HMax(task)
+    assert any(lmcut(t) > hmax(t) for t in checked) or name.startswith(("emptyroom", "cube", "safe"))
+
+
+# ------------------------------------------------ the belief's landmark bound
+def test_safe_needs_every_combination():
+    # safe-n: one world per right combination, each world's one landmark is trying it
+    _, ct, ib = grounded(*cff_files(BENCH / "safe" / "safe_safe-30"))
+    b0 = ib.states()
+    h = HStar(ct.task)
+    assert h.belief(b0) == 1 and landmark_bound(h.lmcut, b0) == 30
+
+
+BFS_INSTANCES = ["bt/bomb_b5-t5", "coins/coins_p-01", "comm/comm_c-01", "safe/safe_safe-5",
+                 "uts/uts_k-02", "dispose/dispose-02-01", "emptyroom/emptyroom_d4-g2",
+                 "logistics/logistics_p-p2-2-2", "blocksworld/ipc08-blocks-2"]
+
+
+@pytest.mark.parametrize("name", BFS_INSTANCES)
+def test_landmark_bound_never_exceeds_the_breadth_first_optimum(name):
+    """On B0 and on every belief one or two steps from it (unit costs)."""
+    _, ct, ib = grounded(*cff_files(BENCH / name))
+    task = ct.task
+    lmcut = LMCut(task)
+    layer = [frozenset(ib.states())]
+    for _ in range(3):
+        nxt = []
+        for b in layer:
+            optimum = bfs_length(task, b)
+            bound = landmark_bound(lmcut, b)
+            assert (optimum is None and bound <= INF) or bound <= optimum
+            nxt.extend(frozenset(a.apply(s) for s in b) for a in task.actions
+                       if all(a.applicable(s) for s in b))
+        layer = sorted(set(nxt), key=sorted)[:6]
+
+
+def test_h_star_falls_back_once_its_budget_is_spent():
+    # bomb_b10-t10: each state's space overflows the cap; with no budget left
+    # HStar answers max(h_max, LM-cut) at once, which is exact here (one dunk per armed bomb)
+    _, ct, ib = grounded(*cff_files(BENCH / "bt" / "bomb_b10-t10"))
+    b0 = ib.states()
+    spent = HStar(ct.task, budget=0)
+    assert spent.belief(b0) == 10 and not spent.memo  # nothing explored, nothing claimed exact
+    exploring = HStar(ct.task, cap=50, budget=10**6)
+    assert exploring.belief(b0) == 10 and 0 < exploring.budget < 10**6
