@@ -5,7 +5,8 @@ bound on the belief's conformant optimum, and the strongest one built from singl
 states. It is computed by exploring every state reachable from s (up to ``cap``)
 and running Dijkstra backwards from the goal states over that closed set; every
 explored state's value is kept. Where the space from s exceeds ``cap`` states, or
-once the explorations together have visited ``budget`` states, the larger of
+once the explorations together have spent ``budget`` units of work (a unit per
+applicability check, four per successor built; 6·10^7 is 10-30 s here), the larger of
 h_max and LM-cut stands in (both admissible; neither dominates the other here,
 see lmcut.py). The budget keeps the cost of h* bounded on tasks whose every
 state overflows the cap (bomb, uts, grid), where exploring from each state in
@@ -21,7 +22,7 @@ from .hmax import INF, HMax, check_deadline, max_over
 from .lmcut import LMCut
 
 DEFAULT_CAP = 200_000
-DEFAULT_BUDGET = 600_000
+DEFAULT_BUDGET = 60_000_000
 
 
 class HStar:
@@ -30,11 +31,13 @@ class HStar:
     def __init__(self, task: Task, cap: int = DEFAULT_CAP, budget: int = DEFAULT_BUDGET):
         self.task = task
         self.cap = cap
-        self.budget = budget  # states all explorations may still visit
+        self.budget = budget  # work all explorations may still do (see above)
         self.memo: dict = {}
         self.hmax = HMax(task)
         self.lmcut = LMCut(task)
         self.too_large: set = set()
+        # one-term preconditions tested inline: the exploration's inner loop
+        self._tests = [(*a.pre[0], None, a) if len(a.pre) == 1 else (0, 0, a.pre, a) for a in task.actions]
 
     def __call__(self, s: int) -> float:
         v = self.memo.get(s)
@@ -53,9 +56,12 @@ class HStar:
             self.memo[s0] = INF
             return INF
         actions = self.task.actions
+        tests = self._tests
         preds: dict = {s0: []}  # state -> [(predecessor, cost)]
         frontier = [s0]
         explored = 0
+        checks_per_state = len(actions)
+        work = 0
         while frontier:
             nxt = []
             for s in frontier:
@@ -64,19 +70,21 @@ class HStar:
                     check_deadline(self.deadline)
                 if s in self.memo:  # already known: no need to look beyond it
                     continue
-                for a in actions:
-                    if a.applicable(s):
+                work += checks_per_state
+                for pos, neg, dnf, a in tests:
+                    if s & pos == pos and not s & neg and (dnf is None or holds(dnf, s)):
+                        work += 4
                         t = a.apply(s)
                         if t not in preds:
                             preds[t] = []
                             nxt.append(t)
                         preds[t].append((s, a.cost))
-                if len(preds) > self.cap:  # its neighbours would be as large: skip them too
-                    self.too_large.update(preds)
-                    self.budget -= len(preds)
+                if len(preds) > self.cap or work > self.budget:
+                    self.too_large.update(preds)  # its neighbours would be as large: skip them too
+                    self.budget -= work
                     return self.fallback(s0)
             frontier = nxt
-        self.budget -= len(preds)
+        self.budget -= work
         goal = self.task.goal
         dist = {}
         heap = []
