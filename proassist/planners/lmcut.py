@@ -3,7 +3,7 @@ effects, negative conditions and disjunctive preconditions.
 
 The delete relaxation is taken over a compiled task: a fluent ``¬f`` stands for
 "f is false" wherever f occurs negated (precondition, effect condition, goal), is
-true initially when f is, and is added by every effect that deletes f — so
+true initially when f is false, and is added by every effect that deletes f — so
 negative goals such as ``(not (armed b))`` count, where h_max drops them.
 
 Each (action, precondition term, conditional effect) becomes a relaxed operator
@@ -24,14 +24,12 @@ from __future__ import annotations
 import heapq
 
 from ..ground.task import Task, iter_bits
-from .hmax import INF, max_over
+from .hmax import INF
 
 EPS = 1e-9
 
 
 class LMCut:
-    deadline = None  # perf_counter() time after which belief() raises DeadlineReached
-
     def __init__(self, task: Task):
         n = len(task.fluents)
         negated = 0
@@ -43,7 +41,6 @@ class LMCut:
             for e in a.effects:
                 negated |= e.cond_neg
         self.neg_of = {f: n + k for k, f in enumerate(iter_bits(negated))}
-        self.negated = negated
         self.true_fluent = n + len(self.neg_of)
         self.goal_fluent = self.true_fluent + 1
         self.n = self.goal_fluent + 1
@@ -51,7 +48,7 @@ class LMCut:
         def facts(pos: int, neg: int) -> tuple:
             return tuple(iter_bits(pos)) + tuple(self.neg_of[f] for f in iter_bits(neg))
 
-        ops = {}  # (pre, add) -> action index; the same relaxed operator once per action
+        ops = {}  # (pre, add, action index), each once, in a fixed order
         for ai, a in enumerate(task.actions):
             for pos, neg in a.pre:
                 for e in a.effects:
@@ -88,9 +85,6 @@ class LMCut:
             self(s)
         return self.cut_memo.get(s, ())
 
-    def belief(self, belief) -> float:
-        return max_over(self, belief)
-
     def initial_facts(self, s: int) -> list:
         out = list(iter_bits(s))
         out.extend(nf for f, nf in self.neg_of.items() if not s >> f & 1)
@@ -109,7 +103,7 @@ class LMCut:
             if dist[self.goal_fluent] <= EPS:
                 self.cut_memo[s] = tuple(cuts)
                 return total
-            cut = self._cut(init, dist, pcf, cost)
+            cut = self._cut(init, pcf, cost)
             actions = frozenset(self.op_action[o] for o in cut)
             m = min(cost[a] for a in actions)
             total += m
@@ -144,7 +138,7 @@ class LMCut:
                             heapq.heappush(heap, (c, g))
         return dist, pcf
 
-    def _cut(self, init: list, dist: list, pcf: list, cost: list) -> list:
+    def _cut(self, init: list, pcf: list, cost: list) -> list:
         """The operators leaving the part reachable from the initial facts
         without entering the goal zone (facts that reach the goal for free)."""
         free_into = [[] for _ in range(self.n)]  # add -> operators reaching it at no cost
