@@ -55,12 +55,11 @@ class HStar:
         if self.fallback(s0) == INF:
             self.memo[s0] = INF
             return INF
-        actions = self.task.actions
         tests = self._tests
         preds: dict = {s0: []}  # state -> [(predecessor, cost)]
         frontier = [s0]
         explored = 0
-        checks_per_state = len(actions)
+        checks_per_state = len(tests)
         work = 0
         while frontier:
             nxt = []
