@@ -92,6 +92,10 @@ class TestByHand:
         dom = """(define (domain split) (:predicates (p) (g))
           (:action a :precondition (p) :effect (g)) (:action b :precondition (not (p)) :effect (g)))"""
         r = solve(dom, "(define (problem s) (:domain split) (:init (unknown (p))) (:goal (g)))")
+        assert r.status == UNSOLVABLE and r.message == "a projection of the task has no conformant plan"
+        # (the projection onto {p, g} is the whole task); the search proves it too
+        _, _, task, b0 = task_of(dom, "(define (problem s) (:domain split) (:init (unknown (p))) (:goal (g)))")
+        r = ReferencePlanner(task, Limits(time_s=30), heuristic="hmax").solve(b0)
         assert r.status == UNSOLVABLE and r.message == "search space exhausted"
 
     def test_unsolvable_from_a_dead_world(self):
@@ -150,6 +154,8 @@ SOLVED_FAST = [  # each solved in about 2 s or less when measured (docs/pddl-fro
     "uts/uts_k-01", "uts/uts_l-03",
     # since the landmark bound (belief_landmarks.py): 1-3 s where 60 s did not suffice before
     "safe/safe_safe-100", "dispose/dispose-05-01", "coins/coins_p-08",
+    # since the projection bounds (belief_pdb.py): under 1 s where 60 s did not suffice before
+    "cube/cube_d11-g6", "emptyroom/emptyroom-d32-g16",
 ]
 
 
@@ -222,3 +228,20 @@ def test_blocks5_is_unsolvable_because_b0_has_cyclic_towers(dialect):
     assert not h.too_large and h.budget > 0  # every value was exact (no stand-in)
     r = ReferencePlanner(task, Limits(time_s=30)).solve(states)
     assert r.status == UNSOLVABLE
+
+
+@pytest.mark.parametrize("inst", ["emptyroom/emptyroom_d16-g8", "emptyroom/emptyroom-d32-g16",
+                                  "cube/cube_d11-g6", "cube/cube-d15-g7"])
+def test_room_and_cube_optima_in_closed_form(inst):
+    """A position unknown in 1..d on each axis, goal k: the cheapest way is to squeeze
+    every world against the nearer wall of k's (d - 1 moves) and walk to k, so
+    d - 1 + min(k - 1, d - k) per axis, the axes independent."""
+    model, ct, ib = grounded(*cff_files(BENCH / inst))
+    task = ct.task
+    [(pos, neg)] = task.goal
+    goal = [task.atoms[f] for f in range(len(task.atoms)) if pos >> f & 1]  # ("x", ("p8",)), ...
+    d = sum(1 for pred, _ in task.atoms if pred == "x")
+    optimum = sum(d - 1 + min(int(k[1:]) - 1, d - int(k[1:])) for _, (k,) in goal)
+    assert len(goal) == (2 if inst.startswith("emptyroom") else 3)
+    r = ReferencePlanner(task, Limits(time_s=30)).solve(ib.states())
+    assert r.status == SOLVED and r.cost == optimum

@@ -3,11 +3,15 @@
 Small and obviously correct, it is the oracle the faster planners are tested
 against. A belief node is the frozenset of its states; an action is applicable
 when its precondition holds in every state; the goal must hold in every state.
-The heuristic is the larger of two admissible bounds: the maximum over the
-belief's states of their exact classical cost h*(s) where that state space is
-small, else of max(h_max, LM-cut) (hstar.py, hmax.py, lmcut.py); and the
-landmarks LM-cut finds from all the states priced together
+The heuristic is the largest of three admissible bounds: the exact conformant
+costs of small projections of the task, added up under a cost partitioning
+(belief_pdb.py), which sees that the worlds must be squeezed together; the
+maximum over the belief's states of their exact classical cost h*(s) where that
+state space is small, else of max(h_max, LM-cut) (hstar.py, hmax.py, lmcut.py);
+and the landmarks LM-cut finds from all the states priced together
 (belief_landmarks.py), which sees that different worlds need different actions.
+Where the projections alone give the largest bound at the start, the other two
+are not computed in that search.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ import time
 
 from ..ground.task import holds
 from .belief_landmarks import landmark_bound
+from .belief_pdb import PatternBound
 from .hmax import INF, DeadlineReached, HMax
 from .hstar import HStar
 from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
@@ -26,21 +31,30 @@ from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, Pla
 class ReferencePlanner(ConformantPlanner):
     name = "reference"
     optimal = True
+    patterns_suffice = False
 
     def __init__(self, task, limits: Limits = Limits(), heuristic: str = "hstar"):
         super().__init__(task, limits)
         self.h = HStar(task) if heuristic == "hstar" else HMax(task)
         self.lmcut = self.h.lmcut if heuristic == "hstar" else None
+        self.patterns = PatternBound(task, self.mask) if heuristic == "hstar" else None
 
     def heuristic(self, b) -> float:
-        v = self.h.belief(b)
-        if v == INF or self.lmcut is None:
+        if self.patterns is None:
+            return self.h.belief(b)
+        v = self.patterns(b)  # the cheapest of the three: a dead end it finds costs nothing more
+        if v == INF or self.patterns_suffice:
+            return v
+        v = max(v, self.h.belief(b))
+        if v == INF:
             return v
         return max(v, landmark_bound(self.lmcut, b, self.h.deadline))
 
     def _solve(self, start: frozenset) -> PlanResult:
         deadline = time.perf_counter() + self.limits.time_s if self.limits.time_s else None
         self.h.deadline = deadline  # h* may explore large state spaces: it must stop in time too
+        if self.patterns is not None:
+            self.patterns.deadline = deadline
         self.expanded = 0
         try:
             return self._search(start, deadline)
@@ -50,9 +64,19 @@ class ReferencePlanner(ConformantPlanner):
     def _search(self, start: frozenset, deadline) -> PlanResult:
         task, lim = self.task, self.limits
         goal, mask = task.goal, self.mask
+        self.patterns_suffice = False
         h0 = self.heuristic(start)
+        if self.patterns is not None and 0 < h0 < INF:
+            # where the projections alone already give the largest bound at the start, the
+            # per-state bounds (an LM-cut, maybe an h* exploration for each new state)
+            # are not worth their cost; any one of the bounds keeps A* optimal
+            self.patterns_suffice = self.patterns(start) >= h0
         if h0 == INF:
-            return PlanResult(UNSOLVABLE, stats={"expanded": 0}, message="goal unreachable from some state")
+            if self.h.belief(start) == INF:
+                why = "goal unreachable from some state"
+            else:
+                why = "a projection of the task has no conformant plan"
+            return PlanResult(UNSOLVABLE, stats={"expanded": 0}, message=why)
         g = {start: 0.0}
         hval = {start: h0}  # also of the dead-end beliefs, which are never stored in g
         parent = {start: None}

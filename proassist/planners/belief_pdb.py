@@ -1,0 +1,258 @@
+"""Projection bounds: exact conformant costs of projections of the task.
+
+Projecting onto a set P of fluents maps a state s to s ∩ P and a belief to the
+set of its projected states. When P is *closed* — every conditional effect that
+changes a fluent of P has its condition inside P — an action's effect on P is a
+function of the projected state alone, so a conformant plan of the task is,
+projected, a conformant plan of the abstract task, whose preconditions and goal
+are those of the task cut down to P (weaker, hence a relaxation). The abstract
+optimum is therefore a lower bound, and the bounds of several patterns (disjoint
+or not) add up when every action's cost is split between the patterns it changes
+and is free in the others (a cost partitioning: each pattern's bound is at most
+the plan's cost under its shares, and the shares of an action sum to its cost).
+Emptyroom and cube decompose into one closed pattern per coordinate: the sum is
+the optimum.
+
+Each pattern's table is the exact cost of every abstract belief explored so far:
+from a belief not seen yet, the abstract beliefs reachable from it are explored
+(stopping at ones already known) and Dijkstra backwards from the goal beliefs and
+the known ones prices the new ones. A pattern whose explorations together exceed
+``cap`` abstract beliefs is given up (it counts 0 from then on), so the bound
+stays cheap where projections are as large as the task.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from fractions import Fraction
+
+from ..ground.task import Task, holds, iter_bits
+from .hmax import INF, check_deadline
+
+DEFAULT_CAP = 10_000
+DEFAULT_BUDGET = 1_000_000
+
+
+def _depends(task: Task, mask: int) -> dict:
+    """fluent -> the fluents in the conditions of the effects that change it"""
+    depends = {}
+    for a in task.actions:
+        for e in a.effects:
+            cond = (e.cond_pos | e.cond_neg) & mask
+            for f in iter_bits((e.add | e.delete) & mask):
+                depends[f] = depends.get(f, 0) | cond
+    return depends
+
+
+def close(depends: dict, pattern: int) -> int:
+    """The smallest closed pattern containing ``pattern``."""
+    todo = list(iter_bits(pattern))
+    while todo:
+        new = depends.get(todo.pop(), 0) & ~pattern
+        pattern |= new
+        todo.extend(iter_bits(new))
+    return pattern
+
+
+def closed_patterns(task: Task, mask: int) -> list:
+    """The closure of each goal fluent (distinct ones, in fluent order)."""
+    depends = _depends(task, mask)
+    goal_fluents = 0
+    for pos, neg in task.goal:
+        goal_fluents |= pos | neg
+    return list(dict.fromkeys(close(depends, 1 << g) for g in iter_bits(goal_fluents & mask)))
+
+
+def wider(task: Task, depends: dict, mask: int, pattern: int) -> int:
+    """``pattern`` with the precondition fluents of the actions that change it,
+    closed again: the abstraction then also keeps what made those actions
+    expensive (a truck must first drive to the package)."""
+    pre = 0
+    for a in task.actions:
+        if any((e.add | e.delete) & pattern for e in a.effects):
+            for pos, neg in a.pre:
+                pre |= pos | neg
+    return close(depends, pattern | (pre & mask))
+
+
+class ProjectionTable:
+    """The exact conformant cost of abstract beliefs of one closed pattern."""
+
+    def __init__(self, task: Task, pattern: int, costs: list, cap: int = DEFAULT_CAP):
+        self.pattern = pattern
+        self.goal = tuple({(pos & pattern, neg & pattern) for pos, neg in task.goal})
+        self.actions = []  # (precondition DNF on P, effects on P, cost, action index)
+        for ai, (a, c) in enumerate(zip(task.actions, costs)):
+            effects = tuple(
+                (e.cond_pos, e.cond_neg, e.add & pattern, e.delete & pattern)
+                for e in a.effects
+                if (e.add | e.delete) & pattern
+            )
+            if effects:
+                pre = tuple({(pos & pattern, neg & pattern) for pos, neg in a.pre})
+                self.actions.append((pre, effects, c, ai))
+        self.cap = cap
+        self.work = 0  # applicability checks, over all explorations
+        self.dist: dict = {}
+        self.given_up = False
+        self.deadline = None
+
+    def value(self, belief) -> float:
+        if self.given_up:
+            return 0
+        key = frozenset(s & self.pattern for s in belief)
+        v = self.dist.get(key)
+        if v is None:
+            v = self._explore(key)
+        return v
+
+    def recost(self, costs: list) -> None:
+        self.actions = [(pre, effects, costs[ai], ai) for pre, effects, _, ai in self.actions]
+
+    def saturated(self, n_actions: int) -> list:
+        """The least cost of each action under which every value in the table stays
+        what it is (a saturated cost function, Seipp & Helmert): the largest drop
+        h(b) - h(b') over its explored transitions b -> b'. The explored beliefs are
+        closed under successors (but for goal beliefs, whose value is 0 anyway), so
+        every cheaper path would show up as such a drop."""
+        need = [0] * n_actions
+        for b, h in self.dist.items():
+            if h == INF or h == 0:
+                continue
+            for nb, _, ai in self._successors(b):
+                drop = h - self.dist[nb]
+                if drop > need[ai]:
+                    need[ai] = drop
+        return need
+
+    def _successors(self, b):
+        for pre, effects, cost, ai in self.actions:
+            if all(holds(pre, s) for s in b):
+                out = set()
+                for s in b:
+                    add = dele = 0
+                    for cp, cn, ad, de in effects:
+                        if s & cp == cp and not s & cn:
+                            add |= ad
+                            dele |= de
+                    out.add((s & ~dele) | add)
+                yield frozenset(out), cost, ai
+
+    def _explore(self, root: frozenset):
+        preds = {root: []}  # the new abstract beliefs -> [(predecessor, cost)]
+        heap = []
+        frontier = [root]
+        while frontier:
+            b = frontier.pop()
+            self.work += len(self.actions)
+            check_deadline(self.deadline)
+            if all(holds(self.goal, s) for s in b):
+                heap.append((0, b))
+                continue  # the goal is reached: nothing beyond b matters for b's cost
+            for nb, cost, _ in self._successors(b):
+                known = self.dist.get(nb)
+                if known is not None:
+                    if known != INF:
+                        heap.append((known + cost, b))
+                    continue
+                if nb not in preds:
+                    preds[nb] = []
+                    frontier.append(nb)
+                preds[nb].append((b, cost))
+            if len(preds) + len(self.dist) > self.cap:
+                self.given_up = True
+                self.dist.clear()
+                return 0
+        heapq.heapify(heap)
+        done = {}
+        while heap:
+            d, b = heapq.heappop(heap)
+            if b in done:
+                continue
+            done[b] = d
+            for p, c in preds[b]:
+                if p not in done:
+                    heapq.heappush(heap, (d + c, p))
+        for b in preds:
+            self.dist[b] = done.get(b, INF)
+        return self.dist[root]
+
+
+class PatternBound:
+    """The sum of projection bounds over the goal fluents' closed patterns, made
+    ``wider`` while their abstract beliefs reachable from the first belief it is
+    asked about stay within the cap, under a saturated cost
+    partitioning: the patterns take their turns, most valuable first (at full
+    costs), each keeps only the costs it needs to keep its values (``saturated``)
+    and passes the rest on. Comm shows why: every packet's pattern needs the
+    stage advances, and splitting them evenly undercounts them, while the one
+    that needs all of them can take them and leave the others their own actions.
+    The patterns may overlap. ``budget`` bounds the work spent on patterns that
+    overflow the cap (uts: each goal fluent's closure holds the whole position).
+    """
+
+    def __init__(self, task: Task, mask: int, cap: int = DEFAULT_CAP, grow: bool = True,
+                 budget: int = DEFAULT_BUDGET):
+        self.task, self.mask, self.cap, self.grow = task, mask, cap, grow
+        self.budget = budget  # applicability checks the explorations ``prepare`` gives up may make
+        self.integral = all(float(a.cost).is_integer() for a in task.actions)
+        self.tables = None
+        self.deadline = None
+
+    def prepare(self, belief) -> None:
+        task, cap, mask = self.task, self.cap, self.mask
+        full = [int(a.cost) if self.integral else Fraction(a.cost) for a in task.actions]
+        spent = 0
+
+        def table(pattern: int, costs: list) -> ProjectionTable:
+            nonlocal spent
+            t = ProjectionTable(task, pattern, costs, cap)
+            t.deadline = self.deadline
+            t.value(belief)
+            if t.given_up:  # the explorations that pay off are bounded by the cap
+                spent += t.work
+            return t
+
+        tables = []
+        for p in closed_patterns(task, mask):  # at full costs first, to order them
+            if spent <= self.budget:
+                t = table(p, full)
+                if not t.given_up:
+                    tables.append(t)
+        depends = _depends(task, mask)
+        for k, t in enumerate(tables):  # grown a layer at a time while they stay small
+            while self.grow and spent <= self.budget:
+                p = wider(task, depends, mask, tables[k].pattern)
+                if p == tables[k].pattern:
+                    break
+                trial = table(p, full)
+                if trial.given_up:
+                    break
+                tables[k] = trial
+        by_pattern = {t.pattern: t for t in tables}
+        order = sorted(by_pattern.values(), key=lambda t: -t.value(belief))
+        left = full
+        self.tables = []
+        for k, t in enumerate(order):  # the saturated cost partitioning
+            if k > 0:
+                t = table(t.pattern, left)
+                if t.given_up:
+                    continue
+            need = t.saturated(len(left))
+            t.recost(need)
+            left = [c - n for c, n in zip(left, need)]
+            self.tables.append(t)
+
+    def __call__(self, belief) -> float:
+        if self.tables is None:
+            self.prepare(belief)
+        total = 0
+        for t in self.tables:
+            t.deadline = self.deadline
+            v = t.value(belief)
+            if v == INF:
+                return INF
+            total += v
+        v = float(total)
+        return v if v <= total else math.nextafter(v, 0.0)  # never round a bound up
