@@ -240,11 +240,12 @@ def test_the_runs_of_a_killed_batch_stop_too(tmp_path):
     wait_for(lambda: not any(alive(pid) for pid in runs), timeout=10)
 
 
-SWEEP = ["--alpha", "0,1", "--seeds", "0-3", "-m", "300", "-j", "2"]
+SWEEP = ["--alpha", "0,1", "--seeds", "0-7", "-m", "300", "-j", "2"]
+SWEEP_RUNS = 48  # enough that a loaded machine does not finish them before the kill
 
 
 def _kill_midway(out, sig):
-    """Start a 24-run batch, stop it with ``sig`` once 5 runs are in ``out``."""
+    """Start the sweep's batch, stop it with ``sig`` once 5 runs are in ``out``."""
     proc = start(TOY, DRIVERLOG_P01, DRIVERLOG_P03, *SWEEP, "--out", str(out))
     try:
         wait_for(lambda: out.exists() and out.read_bytes().count(b"\n") >= 5)
@@ -265,15 +266,15 @@ def test_a_batch_killed_midway_completes_on_rerun_with_every_run_once(tmp_path, 
         assert code == -signal.SIGKILL
     kept = out.read_bytes()
     done = kept.count(b"\n")
-    assert 5 <= done < 24
+    assert 5 <= done < SWEEP_RUNS
     out.write_bytes(kept + b'{"problem": "' + TOY.encode() + b'", "alpha"')  # as if killed while writing
     proc = start(TOY, DRIVERLOG_P01, DRIVERLOG_P03, *SWEEP, "--out", str(out))
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == exits.OK, err
-    assert "ended in a partial line" in err and f"{24 - done} runs done" in err
+    assert "ended in a partial line" in err and f"{SWEEP_RUNS - done} runs done" in err
     final = out.read_bytes()
     assert final.startswith(kept)  # nothing finished before the kill was lost or rewritten
     keys = keys_of(out)
-    expected = {(p, a, s) for p in (TOY, DRIVERLOG_P01, DRIVERLOG_P03) for a in (0.0, 1.0) for s in range(4)}
-    assert len(keys) == 24 and set(keys) == expected
+    expected = {(p, a, s) for p in (TOY, DRIVERLOG_P01, DRIVERLOG_P03) for a in (0.0, 1.0) for s in range(8)}
+    assert len(keys) == SWEEP_RUNS and set(keys) == expected
     assert all(ln["status"] == "found" and ln["valid"] for ln in lines_of(out))

@@ -245,3 +245,17 @@ def test_room_and_cube_optima_in_closed_form(inst):
     assert len(goal) == (2 if inst.startswith("emptyroom") else 3)
     r = ReferencePlanner(task, Limits(time_s=30)).solve(ib.states())
     assert r.status == SOLVED and r.cost == optimum
+
+
+def test_comm_c08_optimum_by_hand():
+    """Nine packets, each noisy or not: whichever it is, a packet needs obtain, certify,
+    request-copy, obtain, certify at its own stage (5 actions), and the stages must
+    advance 8 times to reach the last packet's: 53 is a lower bound, and Conformant-FF's
+    plan has 53 steps (cff-reference.csv)."""
+    inst = "comm/comm_c-08"
+    model, ct, ib = grounded(*cff_files(BENCH / inst))
+    assert cff_reference()[inst] == ("solved", 53)
+    r = ReferencePlanner(ct.task, Limits(time_s=60)).solve(ib.states())
+    assert r.status == SOLVED and r.cost == 53
+    v = validate_conformant(model.domain, model.problem, list(r.plan))
+    assert v.valid and v.states == 512

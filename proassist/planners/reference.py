@@ -10,8 +10,8 @@ maximum over the belief's states of their exact classical cost h*(s) where that
 state space is small, else of max(h_max, LM-cut) (hstar.py, hmax.py, lmcut.py);
 and the landmarks LM-cut finds from all the states priced together
 (belief_landmarks.py), which sees that different worlds need different actions.
-Where the projections alone give the largest bound at the start, the other two
-are not computed in that search.
+Where the projections alone give the largest bound at a start of more than
+SMALL_BELIEF states, the other two are not computed in that search.
 """
 
 from __future__ import annotations
@@ -26,6 +26,13 @@ from .belief_pdb import PatternBound
 from .hmax import INF, DeadlineReached, HMax
 from .hstar import HStar
 from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
+
+
+# the per-state bounds take a pass over every state of a belief (an LM-cut, maybe an h*
+# exploration, for each new one); where the projection bound leads at a start of more
+# states than this, the search goes without them: uts_k-03 (6 states) needs them,
+# logistics_p-p3-3-3 (27) and comm_c-08 (512) are faster without
+SMALL_BELIEF = 16
 
 
 class ReferencePlanner(ConformantPlanner):
@@ -67,10 +74,8 @@ class ReferencePlanner(ConformantPlanner):
         self.patterns_suffice = False
         h0 = self.heuristic(start)
         if self.patterns is not None and 0 < h0 < INF:
-            # where the projections alone already give the largest bound at the start, the
-            # per-state bounds (an LM-cut, maybe an h* exploration for each new state)
-            # are not worth their cost; any one of the bounds keeps A* optimal
-            self.patterns_suffice = self.patterns(start) >= h0
+            # any one of the bounds keeps A* optimal (see SMALL_BELIEF)
+            self.patterns_suffice = self.patterns(start) >= h0 and len(start) > SMALL_BELIEF
         if h0 == INF:
             if self.h.belief(start) == INF:
                 why = "goal unreachable from some state"
@@ -80,8 +85,11 @@ class ReferencePlanner(ConformantPlanner):
         g = {start: 0.0}
         hval = {start: h0}  # also of the dead-end beliefs, which are never stored in g
         parent = {start: None}
+        # ties on f go to the smaller h, then to the newest belief: on a plateau of equal f
+        # the search goes on from where it just was, instead of breadth-first over the
+        # plateau (comm_c-08: 53 beliefs expanded; oldest-first had not finished after 17,000)
         tie = itertools.count()
-        heap = [(h0, h0, next(tie), 0.0, start)]
+        heap = [(h0, h0, -next(tie), 0.0, start)]
         expanded = 0
         while heap:
             f, _, _, gb, b = heapq.heappop(heap)
@@ -112,7 +120,7 @@ class ReferencePlanner(ConformantPlanner):
                         continue
                     g[nb] = ng
                     parent[nb] = (b, a.name)
-                    heapq.heappush(heap, (ng + hv, hv, next(tie), ng, nb))
+                    heapq.heappush(heap, (ng + hv, hv, -next(tie), ng, nb))
         return PlanResult(UNSOLVABLE, stats={"expanded": expanded}, message="search space exhausted")
 
     @staticmethod
