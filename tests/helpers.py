@@ -1,5 +1,5 @@
 """Helpers several test files share: the bench instances in both dialects,
-B0 as sets of atoms, the CFF reference figures, a breadth-first optimum."""
+B0 as sets of atoms, tasks from PDDL text, the CFF reference figures, a breadth-first optimum."""
 
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ import pathlib
 from proassist.belief.initial import InitialBelief
 from proassist.ground.conformant import ground_conformant
 from proassist.ground.task import holds, iter_bits
-from proassist.pddl import file_kind
-from proassist.pddl.loader import load_conformant
+from proassist.pddl import file_kind, parse_domain, parse_problem
+from proassist.pddl.loader import ConformantModel, load_conformant
 
 from conftest import BENCH
 
@@ -43,6 +43,13 @@ def grounded(domain: str, problem: str):
     model = load_conformant(domain, problem)
     ct = ground_conformant(model)
     return model, ct, InitialBelief(ct.init, 10**30)
+
+
+def ground_texts(domain: str, problem: str):
+    """(ground task, B0's states sorted) of a domain and a problem given as text."""
+    d = parse_domain(domain)
+    ct = ground_conformant(ConformantModel(d, parse_problem(problem, d.vocab)))
+    return ct.task, sorted(InitialBelief(ct.init).states())
 
 
 def state_atoms(task, s: int) -> frozenset:

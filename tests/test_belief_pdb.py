@@ -8,12 +8,8 @@ from __future__ import annotations
 import pytest
 
 from conftest import BENCH
-from helpers import bfs_length, cff_files, grounded
-from proassist.belief.initial import InitialBelief
-from proassist.ground.conformant import ground_conformant
+from helpers import bfs_length, cff_files, ground_texts, grounded
 from proassist.ground.task import iter_bits
-from proassist.pddl import parse_domain, parse_problem
-from proassist.pddl.loader import ConformantModel
 from proassist.planners.belief_pdb import PatternBound, ProjectionTable, closed_patterns
 from proassist.planners.hmax import INF
 from proassist.planners.interface import relevant_mask
@@ -22,12 +18,6 @@ from proassist.planners.interface import relevant_mask
 def bench(name: str):
     _, ct, ib = grounded(*cff_files(BENCH / name))
     return ct.task, frozenset(ib.states())
-
-
-def ground(domain: str, problem: str):
-    d = parse_domain(domain)
-    ct = ground_conformant(ConformantModel(d, parse_problem(problem, d.vocab)))
-    return ct.task, frozenset(InitialBelief(ct.init).states())
 
 
 def atoms_of(task, mask: int) -> set:
@@ -71,7 +61,7 @@ def test_an_action_changing_two_patterns_is_paid_once():
     # patterns {a} and {b}; `both` reaches the two goals in one step (optimum 1).
     # Each pattern charging it in full would give 1 + 1 = 2; the first takes the
     # costs of `both` and `justa`, the second finds `both` free.
-    task, b0 = ground(TWO_GOALS, "(define (problem t) (:domain two) (:init) (:goal (and (a) (b))))")
+    task, b0 = ground_texts(TWO_GOALS, "(define (problem t) (:domain two) (:init) (:goal (and (a) (b))))")
     bound = PatternBound(task, relevant_mask(task))
     assert bound(b0) == 1 == bfs_length(task, b0)
     assert [t.value(b0) for t in bound.tables] == [1, 0]
@@ -85,7 +75,7 @@ def test_dead_end_of_a_projection_is_a_dead_end():
     dom = """(define (domain d) (:predicates (broken) (g) (h))
       (:action fix :effect (when (not (broken)) (g))) (:action break :effect (broken))
       (:action other :effect (h)))"""
-    task, b0 = ground(dom, "(define (problem d) (:domain d) (:init (broken)) (:goal (and (g) (h))))")
+    task, b0 = ground_texts(dom, "(define (problem d) (:domain d) (:init (broken)) (:goal (and (g) (h))))")
     assert PatternBound(task, relevant_mask(task))(b0) == INF
     assert bfs_length(task, b0) is None
 

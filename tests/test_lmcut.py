@@ -9,21 +9,11 @@ from __future__ import annotations
 import pytest
 
 from conftest import BENCH
-from helpers import bfs_length, cff_files, grounded
-from proassist.belief.initial import InitialBelief
-from proassist.ground.conformant import ground_conformant
-from proassist.pddl import parse_domain, parse_problem
-from proassist.pddl.loader import ConformantModel
+from helpers import bfs_length, cff_files, ground_texts, grounded
 from proassist.planners.hmax import INF, HMax
 from proassist.planners.hstar import HStar
 from proassist.planners.belief_landmarks import landmark_bound
 from proassist.planners.lmcut import LMCut
-
-
-def ground(domain: str, problem: str):
-    d = parse_domain(domain)
-    ct = ground_conformant(ConformantModel(d, parse_problem(problem, d.vocab)))
-    return ct.task, sorted(InitialBelief(ct.init).states())
 
 
 BOMBS = """(define (domain bombs) (:types bomb toilet)
@@ -44,7 +34,7 @@ def test_negative_goals_count():
     # three armed bombs, each needs its own dunk: h* = 3 + 2 flushes; the relaxation
     # keeps the dunks (one landmark per bomb) and drops the flushes. h_max drops
     # negative goals altogether.
-    task, [s] = ground(BOMBS, BOMBS_P)
+    task, [s] = ground_texts(BOMBS, BOMBS_P)
     assert LMCut(task)(s) == 3
     assert HMax(task)(s) == 0
     assert HStar(task)(s) == 5
@@ -54,25 +44,25 @@ def test_operators_of_one_action_share_its_cost():
     # 'both' reaches g1 and g2 through two conditional effects in one step: h* = 1.
     # Pricing each effect on its own would give 2 (checked by hand). 'spoil' keeps p
     # and q from being static, else grounding would make both effects unconditional.
-    task, [s] = ground(TWO_AT_ONCE, "(define (problem t) (:domain twice) (:init (p) (q)) (:goal (and (g1) (g2))))")
+    task, [s] = ground_texts(TWO_AT_ONCE, "(define (problem t) (:domain twice) (:init (p) (q)) (:goal (and (g1) (g2))))")
     assert LMCut(task)(s) == 1 == HStar(task)(s)
-    task, [s] = ground(TWO_AT_ONCE, "(define (problem t) (:domain twice) (:init (p)) (:goal (and (g1) (g2))))")
+    task, [s] = ground_texts(TWO_AT_ONCE, "(define (problem t) (:domain twice) (:init (p)) (:goal (and (g1) (g2))))")
     assert LMCut(task)(s) == 2 == HStar(task)(s)
 
 
 def test_goal_true_and_dead_end():
-    task, [s] = ground(BOMBS, BOMBS_P.replace("(armed b1) (armed b2) (armed b3)", ""))
+    task, [s] = ground_texts(BOMBS, BOMBS_P.replace("(armed b1) (armed b2) (armed b3)", ""))
     assert LMCut(task)(s) == 0
     dead = """(define (domain dead) (:predicates (broken) (g))
       (:action fix :precondition (not (broken)) :effect (g)))"""
-    task, [s] = ground(dead, "(define (problem d) (:domain dead) (:init (broken)) (:goal (g)))")
+    task, [s] = ground_texts(dead, "(define (problem d) (:domain dead) (:init (broken)) (:goal (g)))")
     assert LMCut(task)(s) == INF
 
 
 def test_disjunctive_goal_takes_the_cheaper_term():
     dom = """(define (domain dg) (:predicates (a) (b) (c))
       (:action ma :effect (a)) (:action mb :effect (b)) (:action mc :precondition (b) :effect (c)))"""
-    task, [s] = ground(dom, "(define (problem d) (:domain dg) (:init) (:goal (or (a) (and (b) (c)))))")
+    task, [s] = ground_texts(dom, "(define (problem d) (:domain dg) (:init) (:goal (or (a) (and (b) (c)))))")
     assert LMCut(task)(s) == 1
 
 

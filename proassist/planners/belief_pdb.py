@@ -23,12 +23,12 @@ stays cheap where projections are as large as the task.
 
 from __future__ import annotations
 
-import heapq
 import math
 from fractions import Fraction
 
 from ..ground.task import Task, holds, iter_bits
 from .hmax import INF, check_deadline
+from .hstar import costs_to_go
 
 DEFAULT_CAP = 10_000
 DEFAULT_BUDGET = 1_000_000
@@ -55,9 +55,10 @@ def close(depends: dict, pattern: int) -> int:
     return pattern
 
 
-def closed_patterns(task: Task, mask: int) -> list:
+def closed_patterns(task: Task, mask: int, depends: dict | None = None) -> list:
     """The closure of each goal fluent (distinct ones, in fluent order)."""
-    depends = _depends(task, mask)
+    if depends is None:
+        depends = _depends(task, mask)
     goal_fluents = 0
     for pos, neg in task.goal:
         goal_fluents |= pos | neg
@@ -96,15 +97,16 @@ class ProjectionTable:
         self.work = 0  # applicability checks, over all explorations
         self.dist: dict = {}
         self.given_up = False
-        self.deadline = None
 
-    def value(self, belief) -> float:
+    def value(self, belief, deadline=None) -> float:
+        """``deadline``: the perf_counter() time after which an exploration raises
+        DeadlineReached."""
         if self.given_up:
             return 0
         key = frozenset(s & self.pattern for s in belief)
         v = self.dist.get(key)
         if v is None:
-            v = self._explore(key)
+            v = self._explore(key, deadline)
         return v
 
     def recost(self, costs: list) -> None:
@@ -139,14 +141,14 @@ class ProjectionTable:
                     out.add((s & ~dele) | add)
                 yield frozenset(out), cost, ai
 
-    def _explore(self, root: frozenset):
+    def _explore(self, root: frozenset, deadline):
         preds = {root: []}  # the new abstract beliefs -> [(predecessor, cost)]
         heap = []
         frontier = [root]
         while frontier:
             b = frontier.pop()
             self.work += len(self.actions)
-            check_deadline(self.deadline)
+            check_deadline(deadline)
             if all(holds(self.goal, s) for s in b):
                 heap.append((0, b))
                 continue  # the goal is reached: nothing beyond b matters for b's cost
@@ -164,16 +166,7 @@ class ProjectionTable:
                 self.given_up = True
                 self.dist.clear()
                 return 0
-        heapq.heapify(heap)
-        done = {}
-        while heap:
-            d, b = heapq.heappop(heap)
-            if b in done:
-                continue
-            done[b] = d
-            for p, c in preds[b]:
-                if p not in done:
-                    heapq.heappush(heap, (d + c, p))
+        done = costs_to_go(heap, preds)
         for b in preds:
             self.dist[b] = done.get(b, INF)
         return self.dist[root]
@@ -192,9 +185,8 @@ class PatternBound:
     overflow the cap (uts: each goal fluent's closure holds the whole position).
     """
 
-    def __init__(self, task: Task, mask: int, cap: int = DEFAULT_CAP, grow: bool = True,
-                 budget: int = DEFAULT_BUDGET):
-        self.task, self.mask, self.cap, self.grow = task, mask, cap, grow
+    def __init__(self, task: Task, mask: int, cap: int = DEFAULT_CAP, budget: int = DEFAULT_BUDGET):
+        self.task, self.mask, self.cap = task, mask, cap
         self.budget = budget  # applicability checks the explorations ``prepare`` gives up may make
         self.integral = all(float(a.cost).is_integer() for a in task.actions)
         self.tables = None
@@ -208,21 +200,20 @@ class PatternBound:
         def table(pattern: int, costs: list) -> ProjectionTable:
             nonlocal spent
             t = ProjectionTable(task, pattern, costs, cap)
-            t.deadline = self.deadline
-            t.value(belief)
+            t.value(belief, self.deadline)
             if t.given_up:  # the explorations that pay off are bounded by the cap
                 spent += t.work
             return t
 
+        depends = _depends(task, mask)
         tables = []
-        for p in closed_patterns(task, mask):  # at full costs first, to order them
+        for p in closed_patterns(task, mask, depends):  # at full costs first, to order them
             if spent <= self.budget:
                 t = table(p, full)
                 if not t.given_up:
                     tables.append(t)
-        depends = _depends(task, mask)
-        for k, t in enumerate(tables):  # grown a layer at a time while they stay small
-            while self.grow and spent <= self.budget:
+        for k in range(len(tables)):  # widened a layer at a time while they stay small
+            while spent <= self.budget:
                 p = wider(task, depends, mask, tables[k].pattern)
                 if p == tables[k].pattern:
                     break
@@ -249,8 +240,7 @@ class PatternBound:
             self.prepare(belief)
         total = 0
         for t in self.tables:
-            t.deadline = self.deadline
-            v = t.value(belief)
+            v = t.value(belief, self.deadline)
             if v == INF:
                 return INF
             total += v

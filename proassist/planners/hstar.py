@@ -25,6 +25,23 @@ DEFAULT_CAP = 200_000
 DEFAULT_BUDGET = 60_000_000
 
 
+def costs_to_go(seeds: list, preds: dict) -> dict:
+    """Dijkstra backwards: the cheapest cost from each node to a seed, given the
+    seeds' own costs ``(cost, node)`` and each node's ``[(predecessor, cost)]``;
+    nodes that reach no seed are left out."""
+    heapq.heapify(seeds)
+    dist = {}
+    while seeds:
+        d, s = heapq.heappop(seeds)
+        if s in dist:
+            continue
+        dist[s] = d
+        for p, c in preds[s]:
+            if p not in dist:
+                heapq.heappush(seeds, (d + c, p))
+    return dist
+
+
 class HStar:
     deadline = None  # perf_counter() time after which a computation raises DeadlineReached
 
@@ -85,21 +102,12 @@ class HStar:
             frontier = nxt
         self.budget -= work
         goal = self.task.goal
-        dist = {}
-        heap = []
+        seeds = []
         for s in preds:
             d0 = 0.0 if holds(goal, s) else self.memo.get(s)
             if d0 is not None:
-                heap.append((d0, s))
-        heapq.heapify(heap)
-        while heap:
-            d, s = heapq.heappop(heap)
-            if s in dist:
-                continue
-            dist[s] = d
-            for p, c in preds[s]:
-                if p not in dist:
-                    heapq.heappush(heap, (d + c, p))
+                seeds.append((d0, s))
+        dist = costs_to_go(seeds, preds)
         for s in preds:
             self.memo.setdefault(s, dist.get(s, INF))
         return self.memo[s0]
