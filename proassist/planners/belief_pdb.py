@@ -32,6 +32,11 @@ from .hstar import costs_to_go
 
 DEFAULT_CAP = 10_000
 DEFAULT_BUDGET = 1_000_000
+# while choosing patterns, an exploration making more state-level applicability checks
+# than this is given up too: the cap counts beliefs, and where they hold a hundred
+# states (safe-100) 10,000 of them took 27 s before the cap gave up; the most a kept
+# table needed on the bench is 6.2·10^6 (grid k3_s1, whose bound is then the optimum)
+PREPARE_CHECKS = 8_000_000
 
 
 def _depends(task: Task, mask: int) -> dict:
@@ -95,6 +100,8 @@ class ProjectionTable:
                 self.actions.append((pre, effects, c, ai))
         self.cap = cap
         self.work = 0  # applicability checks, over all explorations
+        self.max_checks = None  # PREPARE_CHECKS while the table is on trial
+        self.checks = 0  # the same counted per state
         self.dist: dict = {}
         self.given_up = False
 
@@ -148,6 +155,7 @@ class ProjectionTable:
         while frontier:
             b = frontier.pop()
             self.work += len(self.actions)
+            self.checks += len(self.actions) * len(b)
             check_deadline(deadline)
             if all(holds(self.goal, s) for s in b):
                 heap.append((0, b))
@@ -162,7 +170,8 @@ class ProjectionTable:
                     preds[nb] = []
                     frontier.append(nb)
                 preds[nb].append((b, cost))
-            if len(preds) + len(self.dist) > self.cap:
+            if len(preds) + len(self.dist) > self.cap or (
+                    self.max_checks is not None and self.checks > self.max_checks):
                 self.given_up = True
                 self.dist.clear()
                 return 0
@@ -200,7 +209,9 @@ class PatternBound:
         def table(pattern: int, costs: list) -> ProjectionTable:
             nonlocal spent
             t = ProjectionTable(task, pattern, costs, cap)
+            t.max_checks = PREPARE_CHECKS
             t.value(belief, self.deadline)
+            t.max_checks = None
             if t.given_up:  # the explorations that pay off are bounded by the cap
                 spent += t.work
             return t

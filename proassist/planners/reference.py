@@ -12,6 +12,9 @@ and the landmarks LM-cut finds from all the states priced together
 (belief_landmarks.py), which sees that different worlds need different actions.
 Where the projections alone give the largest bound at a start of more than
 SMALL_BELIEF states, the other two are not computed in that search.
+Where objects are interchangeable (symmetry.py: swaps of two objects that map the
+task onto itself), each new belief is replaced by a representative of its class,
+and the plan found over representatives is mapped back to real actions.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ from .belief_pdb import PatternBound
 from .hmax import INF, DeadlineReached, HMax
 from .hstar import HStar
 from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
+from .symmetry import Symmetries
 
 
 # the per-state bounds take a pass over every state of a belief (an LM-cut, maybe an h*
@@ -40,11 +44,14 @@ class ReferencePlanner(ConformantPlanner):
     optimal = True
     patterns_suffice = False
 
-    def __init__(self, task, limits: Limits = Limits(), heuristic: str = "hstar"):
+    def __init__(self, task, limits: Limits = Limits(), heuristic: str = "hstar",
+                 symmetry: bool = True):
         super().__init__(task, limits)
         self.h = HStar(task) if heuristic == "hstar" else HMax(task)
         self.lmcut = self.h.lmcut if heuristic == "hstar" else None
         self.patterns = PatternBound(task, self.mask) if heuristic == "hstar" else None
+        self.use_symmetry = symmetry
+        self._symmetries = None  # found on the first search: a planner may never be asked
 
     def heuristic(self, b) -> float:
         if self.patterns is None:
@@ -82,6 +89,9 @@ class ReferencePlanner(ConformantPlanner):
             else:
                 why = "a projection of the task has no conformant plan"
             return PlanResult(UNSOLVABLE, stats={"expanded": 0}, message=why)
+        if self.use_symmetry and self._symmetries is None:
+            self._symmetries = Symmetries(task)
+        sym = self._symmetries or None  # no swap at all: the plain search, at no cost
         g = {start: 0.0}
         hval = {start: h0}  # also of the dead-end beliefs, which are never stored in g
         parent = {start: None}
@@ -96,7 +106,7 @@ class ReferencePlanner(ConformantPlanner):
             if gb > g[b]:
                 continue  # stale entry: b was reached more cheaply since
             if all(holds(goal, s) for s in b):
-                return PlanResult(SOLVED, self._plan(parent, b), gb, {"expanded": expanded})
+                return PlanResult(SOLVED, self._plan(parent, b, sym), gb, {"expanded": expanded})
             expanded += 1
             self.expanded = expanded
             if lim.expansions is not None and expanded > lim.expansions:
@@ -105,10 +115,19 @@ class ReferencePlanner(ConformantPlanner):
                 return PlanResult(LIMIT, stats={"expanded": expanded}, message="time limit")
             if lim.max_beliefs is not None and len(g) > lim.max_beliefs:
                 return PlanResult(LIMIT, stats={"expanded": expanded}, message="memory limit")
-            for a in task.actions:
-                if not all(a.applicable(s) for s in b):
+            known_true, known_false = _known(b)
+            for ai, a in enumerate(task.actions):
+                pre = a.pre
+                if len(pre) == 1:  # one conjunction: it holds in every state iff on what is known
+                    pos, neg = pre[0]
+                    if pos & ~known_true or neg & ~known_false:
+                        continue
+                elif not all(a.applicable(s) for s in b):
                     continue
                 nb = frozenset(a.apply(s) & mask for s in b)  # stay projected (interface.py)
+                swaps = ()
+                if sym is not None:  # one belief per class of symmetric ones (symmetry.py)
+                    nb, swaps = sym.representative(nb)
                 ng = gb + a.cost
                 if ng < g.get(nb, INF):
                     if deadline is not None and time.perf_counter() > deadline:
@@ -119,14 +138,25 @@ class ReferencePlanner(ConformantPlanner):
                     if hv == INF:
                         continue
                     g[nb] = ng
-                    parent[nb] = (b, a.name)
+                    parent[nb] = (b, ai, swaps)
                     heapq.heappush(heap, (ng + hv, hv, -next(tie), ng, nb))
         return PlanResult(UNSOLVABLE, stats={"expanded": expanded}, message="search space exhausted")
 
-    @staticmethod
-    def _plan(parent: dict, b) -> tuple:
-        out = []
+    def _plan(self, parent: dict, b, sym) -> tuple:
+        steps = []
         while parent[b] is not None:
-            b, name = parent[b]
-            out.append(name)
-        return tuple(reversed(out))
+            b, ai, swaps = parent[b]
+            steps.append((ai, swaps))
+        steps.reverse()
+        if sym is None:
+            return tuple(self.task.actions[ai].name for ai, _ in steps)
+        return sym.unfold(steps)
+
+
+def _known(belief) -> tuple:
+    """(fluents true in every state, fluents false in every state)."""
+    every, some = -1, 0
+    for s in belief:
+        every &= s
+        some |= s
+    return every, ~some

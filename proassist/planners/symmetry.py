@@ -1,0 +1,317 @@
+"""Interchangeable objects: transpositions of two objects that map the task onto itself.
+
+A permutation σ of the fluents is a symmetry of H's task when it maps every action
+onto an action of the same cost (precondition and conditional effects renamed) and
+the goal onto the goal. Then σ maps the conformant plans from a belief b onto those
+from σ(b), and b and σ(b) cost the same: a search may keep one belief per class
+(orbit search). The start belief need not be symmetric itself.
+
+Candidates are the swaps of two objects; each is checked on the ground task itself
+(every action, the goal, the static facts), so what the grounder pruned or a constant
+in a schema cannot make a wrong one pass. Swaps that pass generate the symmetric
+group of each class of interchangeable objects (uts_k's nodes: every node of a
+complete graph looks alike).
+
+A belief is brought to a small representative by a greedy descent: apply any swap
+that makes its sorted tuple of states lexicographically smaller, until none does.
+That is not a canonical form (two symmetric beliefs may end at different
+representatives, which only costs duplicates), but every representative is a
+symmetric image of the belief, which is what optimality needs.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+
+# a greedy pass costs an image of the belief per pair of alike neighbours; in
+# safe-100 all 99 untried combinations stay alike and the passes found nothing while
+# making the search 2× slower; uts_k (≤ 19 pairs) halves its expansions with them
+MAX_TIES = 32
+# groups up to this many elements are searched whole: every image of the belief is
+# made (one swap from an image made before) and the least kept, a true canonical form
+# that costs less than the invariants for logistics' pairs of alike packages
+WHOLE_GROUP = 24
+
+
+def _rename(name: str, swap: dict) -> str:
+    parts = name[1:-1].split(" ")
+    return "(" + " ".join([parts[0]] + [swap.get(p, p) for p in parts[1:]]) + ")"
+
+
+class Swap:
+    """One verified transposition: its fluent pairs grouped by distance (for fast
+    delta swaps on bitsets) and its action permutation (for mapping plans back)."""
+
+    __slots__ = ("objects", "groups", "action_map")
+
+    def __init__(self, objects: tuple, pairs: list, action_map: list):
+        self.objects = objects
+        self.action_map = action_map
+        by_shift: dict = {}
+        for i, j in pairs:
+            lo, hi = min(i, j), max(i, j)
+            by_shift[hi - lo] = by_shift.get(hi - lo, 0) | (1 << lo)
+        self.groups = tuple(sorted(by_shift.items()))
+
+    def state(self, s: int) -> int:
+        for d, m in self.groups:
+            x = ((s >> d) ^ s) & m
+            s ^= x | (x << d)
+        return s
+
+
+class Symmetries:
+    """The verified object swaps of a task, and a greedy representative of a belief."""
+
+    def __init__(self, task, max_checks: int = 2_000_000):
+        self.task = task
+        self.swaps: list = []
+        self._classes: list = []
+        objects = _objects(task)
+        sig = _signatures(task)
+        budget = [max_checks]
+        for i, a in enumerate(objects):
+            for b in objects[i + 1:]:
+                if sig[a] != sig[b] or self._same_class(a, b) or budget[0] <= 0:
+                    continue
+                swap = _verified_swap(task, a, b, budget)
+                if swap is not None:
+                    self.swaps.append(swap)
+                    self._join(a, b)
+        # within a class every swap is a symmetry (a conjugate of the verified ones)
+        extra = []
+        have = {frozenset(s.objects) for s in self.swaps}
+        for cls in self._classes:
+            ordered = sorted(cls, key=objects.index)
+            for i, a in enumerate(ordered):
+                for b in ordered[i + 1:]:
+                    if frozenset((a, b)) not in have:
+                        swap = _verified_swap(task, a, b, [float("inf")])
+                        if swap is not None:
+                            extra.append(swap)
+        self.swaps.extend(extra)
+        self._views = _views(task, self._classes)
+        self._ordered = []
+        for c in self._classes:
+            cmask = 0
+            for bit, pairs in self._views.items():
+                if any(o in c for o, _ in pairs):
+                    cmask |= bit
+            self._ordered.append((sorted(c, key=objects.index), cmask))
+        self._tree, self._words = self._whole_group()
+        self._swap_index = {}
+        for k, sw in enumerate(self.swaps):
+            a, b = sw.objects
+            self._swap_index[(a, b)] = self._swap_index[(b, a)] = k
+
+    @property
+    def classes(self) -> list:
+        return [sorted(c) for c in self._classes]
+
+    def __bool__(self) -> bool:
+        return bool(self.swaps)
+
+    def _same_class(self, a, b) -> bool:
+        return any(a in c and b in c for c in self._classes)
+
+    def _join(self, a, b) -> None:
+        ca = next((c for c in self._classes if a in c), {a})
+        cb = next((c for c in self._classes if b in c), {b})
+        self._classes = [c for c in self._classes if c is not ca and c is not cb] + [ca | cb]
+
+    def representative(self, belief) -> tuple:
+        """(representative belief, indices of the swaps applied in order)."""
+        if self._tree is not None:
+            return self._least_image(belief)
+        return self._greedy(belief)
+
+    def _least_image(self, belief) -> tuple:
+        images = [tuple(sorted(belief))]
+        best = 0
+        for parent, k in self._tree:
+            image = tuple(sorted(map(self.swaps[k].state, images[parent])))
+            images.append(image)
+            if image < images[best]:
+                best = len(images) - 1
+        return frozenset(images[best]), self._words[best]
+
+    def _greedy(self, belief) -> tuple:
+        """A small image where the group is large.
+
+        First each class is sorted by an invariant of its objects (what holds of the
+        object in each state, other class members anonymous), by at most |class| − 1
+        swaps; then swapping neighbours the invariant cannot tell apart is tried
+        while it makes the sorted tuple of states smaller (neighbours only: a class
+        of n alike objects would otherwise cost n² images per pass; and not at all
+        beyond MAX_TIES such pairs)."""
+        states = list(belief)
+        applied: list = []
+        ties = []
+        for cls, cmask in self._ordered:
+            sig = self._signatures(states, cmask)
+            for i, slot in enumerate(cls):
+                best = min(cls[i:], key=lambda o: sig.get(o, ()))
+                if sig.get(best, ()) != sig.get(slot, ()):
+                    k = self._swap_index[(slot, best)]
+                    states = list(map(self.swaps[k].state, states))
+                    applied.append(k)
+                    sig[slot], sig[best] = sig.get(best, ()), sig.get(slot, ())
+            ties.extend(self._swap_index[(a, b)] for a, b in zip(cls, cls[1:])
+                        if sig.get(a, ()) == sig.get(b, ()))
+        key = tuple(sorted(states))
+        improved = 0 < len(ties) <= MAX_TIES
+        while improved:
+            improved = False
+            for k in ties:
+                image = tuple(sorted(map(self.swaps[k].state, key)))
+                if image < key:
+                    key = image
+                    applied.append(k)
+                    improved = True
+        return frozenset(key), applied
+
+    def _whole_group(self) -> tuple:
+        """The group generated by the swaps as a breadth-first tree, each element
+        reached from an earlier one by one swap: ([(parent, swap)], words), or
+        (None, None) when it has more than WHOLE_GROUP elements."""
+        size = 1
+        for cls, _ in self._ordered:
+            size *= math.factorial(len(cls))
+        if not self.swaps or size > WHOLE_GROUP:
+            return None, None
+        objs = tuple(o for cls, _ in self._ordered for o in cls)
+        seen = {objs: 0}
+        order = [objs]
+        tree, words = [], [[]]
+        for e, labels in enumerate(order):
+            for k, sw in enumerate(self.swaps):
+                a, b = sw.objects
+                nxt = tuple(b if x == a else a if x == b else x for x in labels)
+                if nxt not in seen:
+                    seen[nxt] = len(order)
+                    order.append(nxt)
+                    tree.append((e, k))
+                    words.append(words[e] + [k])
+        return tree, words
+
+    def _signatures(self, states: list, cmask: int) -> dict:
+        """Each object's invariant: the sorted views of it in the states where
+        something holds of it (objects with nothing anywhere are left out)."""
+        per_object: dict = {}
+        views = self._views
+        for w, s in enumerate(states):
+            m = s & cmask
+            while m:
+                low = m & -m
+                m ^= low
+                for o, key in views[low]:
+                    per_object.setdefault(o, {}).setdefault(w, []).append(key)
+        return {o: tuple(sorted(tuple(sorted(ks)) for ks in by_state.values()))
+                for o, by_state in per_object.items()}
+
+    def unfold(self, steps: list) -> tuple:
+        """Map a plan found over representatives back to the real beliefs.
+
+        ``steps`` are (action index, swaps applied to the successor). With τ the
+        permutation from the representative to the real belief (identity at the
+        start), the real action is τ(a) and the next τ is τ ∘ π⁻¹, π the swaps."""
+        n = len(self.task.actions)
+        tau = list(range(n))
+        out = []
+        for a, applied in steps:
+            out.append(self.task.actions[tau[a]].name)
+            for k in applied:  # a swap is its own inverse; π⁻¹ applies them last-first
+                amap = self.swaps[k].action_map
+                tau = [tau[amap[x]] for x in range(n)]
+        return tuple(out)
+
+
+def _objects(task) -> list:
+    seen: dict = {}
+    for _, args in list(task.atoms) + list(task.static_facts):
+        for o in args:
+            seen.setdefault(o, None)
+    for a in task.actions:
+        for o in a.name[1:-1].split(" ")[1:]:
+            seen.setdefault(o, None)
+    return list(seen)
+
+
+def _views(task, classes: list) -> dict:
+    """For each fluent naming objects of a class, per such object the fluent's key:
+    the fluent with that object written * and every object of a class written ?.
+    Which keys hold of an object is what a state says of it, whatever the names."""
+    anon = {o for c in classes for o in c}
+    ids: dict = {}
+    views: dict = {}
+    for i, (pred, args) in enumerate(task.atoms):
+        for o in sorted(set(args) & anon):
+            key = (pred, tuple("*" if x == o else "?" if x in anon else x for x in args))
+            views.setdefault(1 << i, []).append((o, ids.setdefault(key, len(ids))))
+    return views
+
+
+def _signatures(task) -> dict:
+    """Where each object occurs (predicate or schema, argument position): two objects
+    with different counts cannot be swapped."""
+    sig: dict = {}
+    for kind, items in (("f", task.atoms), ("s", task.static_facts)):
+        for pred, args in items:
+            for pos, o in enumerate(args):
+                sig.setdefault(o, Counter())[(kind, pred, pos)] += 1
+    for a in task.actions:
+        parts = a.name[1:-1].split(" ")
+        for pos, o in enumerate(parts[1:]):
+            sig.setdefault(o, Counter())[("a", parts[0], pos)] += 1
+    return {o: frozenset(c.items()) for o, c in sig.items()}
+
+
+def _verified_swap(task, a: str, b: str, budget: list):
+    swap = {a: b, b: a}
+
+    def atom(x):
+        pred, args = x
+        return pred, tuple(swap.get(o, o) for o in args)
+
+    statics = set(task.static_facts)
+    if any(atom(x) not in statics for x in statics):
+        return None
+    perm = []
+    for x in task.atoms:
+        j = task.index.get(atom(x))
+        if j is None:
+            return None
+        perm.append(j)
+
+    def mask(m: int) -> int:
+        out = 0
+        while m:
+            low = m & -m
+            out |= 1 << perm[low.bit_length() - 1]
+            m ^= low
+        return out
+
+    def dnf(d) -> frozenset:
+        return frozenset((mask(p), mask(n)) for p, n in d)
+
+    if dnf(task.goal) != frozenset(task.goal):
+        return None
+    index = {act.name: k for k, act in enumerate(task.actions)}
+    action_map = []
+    for act in task.actions:
+        budget[0] -= 1 + len(act.effects)
+        if budget[0] < 0:
+            return None
+        k = index.get(_rename(act.name, swap))
+        if k is None:
+            return None
+        other = task.actions[k]
+        if other.cost != act.cost or dnf(act.pre) != frozenset(other.pre):
+            return None
+        mapped = {(mask(e.cond_pos), mask(e.cond_neg), mask(e.add), mask(e.delete)) for e in act.effects}
+        if mapped != {(e.cond_pos, e.cond_neg, e.add, e.delete) for e in other.effects}:
+            return None
+        action_map.append(k)
+    pairs = [(i, j) for i, j in enumerate(perm) if i < j]
+    return Swap((a, b), pairs, action_map)
