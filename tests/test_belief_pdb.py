@@ -99,6 +99,18 @@ def test_over_the_cap_a_pattern_counts_zero():
     assert ProjectionTable(task, p, [a.cost for a in task.actions], cap=5).value(b0) == 0
 
 
+def test_a_table_on_trial_gives_up_on_state_checks():
+    """safe-10: one pattern, the whole task; 10 actions on beliefs of up to 10 states."""
+    task, b0 = bench("safe/safe_safe-10")
+    p = closed_patterns(task, relevant_mask(task))[0]
+    costs = [a.cost for a in task.actions]
+    assert ProjectionTable(task, p, costs).value(b0) == 10  # one try per combination
+    trial = ProjectionTable(task, p, costs)
+    trial.max_checks = 10 * 10 * 5  # five beliefs of B0's size
+    assert trial.value(b0) == 0 and trial.given_up
+    assert trial.checks > trial.max_checks >= trial.checks - 10 * 10
+
+
 BFS_INSTANCES = ["bt/bomb_b5-t5", "coins/coins_p-01", "comm/comm_c-01", "safe/safe_safe-5",
                  "uts/uts_k-02", "dispose/dispose-02-01", "emptyroom/emptyroom_d4-g2",
                  "logistics/logistics_p-p2-2-2", "blocksworld/ipc08-blocks-2", "grid/grid_small_rnd_k2_s1"]

@@ -25,9 +25,10 @@ def landmark_bound(lmcut: LMCut, belief, deadline=None) -> float:
         for landmark in lmcut.landmarks(s):
             distinct[landmark] = None
     cost = list(lmcut.action_cost)
+    price = cost.__getitem__
     total = 0.0
     for landmark in sorted(distinct, key=len):  # small ones first: they are the tight ones
-        m = min(cost[a] for a in landmark)
+        m = min(map(price, landmark))
         if m > EPS:
             total += m
             for a in landmark:
