@@ -12,10 +12,11 @@ in a schema cannot make a wrong one pass. Swaps that pass generate the symmetric
 group of each class of interchangeable objects (uts_k's nodes: every node of a
 complete graph looks alike).
 
-A belief is brought to a small representative by a greedy descent: apply any swap
-that makes its sorted tuple of states lexicographically smaller, until none does.
-That is not a canonical form (two symmetric beliefs may end at different
-representatives, which only costs duplicates), but every representative is a
+A belief's representative is the least of its images (as a sorted tuple of states)
+where the group is small enough to make them all, a canonical form; beyond, each
+class is sorted by an invariant of its objects and alike neighbours are swapped
+greedily, which is not canonical (two symmetric beliefs may end at different
+representatives, which only costs duplicates). Either way the representative is a
 symmetric image of the belief, which is what optimality needs.
 """
 
@@ -23,6 +24,8 @@ from __future__ import annotations
 
 import math
 from collections import Counter
+
+from ..ground.task import iter_bits
 
 # a greedy pass costs an image of the belief per pair of alike neighbours; in
 # safe-100 all 99 untried combinations stay alike and the passes found nothing while
@@ -34,8 +37,13 @@ MAX_TIES = 32
 WHOLE_GROUP = 24
 
 
+def _parts(action_name: str) -> list:
+    """"(load p1 t1)" -> ["load", "p1", "t1"] (grounder.py writes the names so)."""
+    return action_name[1:-1].split(" ")
+
+
 def _rename(name: str, swap: dict) -> str:
-    parts = name[1:-1].split(" ")
+    parts = _parts(name)
     return "(" + " ".join([parts[0]] + [swap.get(p, p) for p in parts[1:]]) + ")"
 
 
@@ -49,9 +57,8 @@ class Swap:
         self.objects = objects
         self.action_map = action_map
         by_shift: dict = {}
-        for i, j in pairs:
-            lo, hi = min(i, j), max(i, j)
-            by_shift[hi - lo] = by_shift.get(hi - lo, 0) | (1 << lo)
+        for i, j in pairs:  # i < j
+            by_shift[j - i] = by_shift.get(j - i, 0) | (1 << i)
         self.groups = tuple(sorted(by_shift.items()))
 
     def state(self, s: int) -> int:
@@ -62,24 +69,26 @@ class Swap:
 
 
 class Symmetries:
-    """The verified object swaps of a task, and a greedy representative of a belief."""
+    """The verified object swaps of a task, and a representative of a belief."""
 
     def __init__(self, task, max_checks: int = 2_000_000):
         self.task = task
         self.swaps: list = []
         self._classes: list = []
         objects = _objects(task)
-        sig = _signatures(task)
+        sig = _occurrences(task)
+        index = {act.name: k for k, act in enumerate(task.actions)}
         budget = [max_checks]
         for i, a in enumerate(objects):
             for b in objects[i + 1:]:
                 if sig[a] != sig[b] or self._same_class(a, b) or budget[0] <= 0:
                     continue
-                swap = _verified_swap(task, a, b, budget)
+                swap = _verified_swap(task, index, a, b, budget)
                 if swap is not None:
                     self.swaps.append(swap)
                     self._join(a, b)
-        # within a class every swap is a symmetry (a conjugate of the verified ones)
+        # within a class every swap is a symmetry (a conjugate of the verified ones);
+        # they are checked all the same, and unbounded, as the class is known
         extra = []
         have = {frozenset(s.objects) for s in self.swaps}
         for cls in self._classes:
@@ -87,7 +96,7 @@ class Symmetries:
             for i, a in enumerate(ordered):
                 for b in ordered[i + 1:]:
                     if frozenset((a, b)) not in have:
-                        swap = _verified_swap(task, a, b, [float("inf")])
+                        swap = _verified_swap(task, index, a, b, [float("inf")])
                         if swap is not None:
                             extra.append(swap)
         self.swaps.extend(extra)
@@ -233,7 +242,7 @@ def _objects(task) -> list:
         for o in args:
             seen.setdefault(o, None)
     for a in task.actions:
-        for o in a.name[1:-1].split(" ")[1:]:
+        for o in _parts(a.name)[1:]:
             seen.setdefault(o, None)
     return list(seen)
 
@@ -252,7 +261,7 @@ def _views(task, classes: list) -> dict:
     return views
 
 
-def _signatures(task) -> dict:
+def _occurrences(task) -> dict:
     """Where each object occurs (predicate or schema, argument position): two objects
     with different counts cannot be swapped."""
     sig: dict = {}
@@ -261,13 +270,15 @@ def _signatures(task) -> dict:
             for pos, o in enumerate(args):
                 sig.setdefault(o, Counter())[(kind, pred, pos)] += 1
     for a in task.actions:
-        parts = a.name[1:-1].split(" ")
+        parts = _parts(a.name)
         for pos, o in enumerate(parts[1:]):
             sig.setdefault(o, Counter())[("a", parts[0], pos)] += 1
     return {o: frozenset(c.items()) for o, c in sig.items()}
 
 
-def _verified_swap(task, a: str, b: str, budget: list):
+def _verified_swap(task, index: dict, a: str, b: str, budget: list):
+    """The swap of a and b if it maps the task onto itself, else None; ``index``:
+    action name -> position, ``budget``: [checks left], spent here."""
     swap = {a: b, b: a}
 
     def atom(x):
@@ -286,10 +297,8 @@ def _verified_swap(task, a: str, b: str, budget: list):
 
     def mask(m: int) -> int:
         out = 0
-        while m:
-            low = m & -m
-            out |= 1 << perm[low.bit_length() - 1]
-            m ^= low
+        for i in iter_bits(m):
+            out |= 1 << perm[i]
         return out
 
     def dnf(d) -> frozenset:
@@ -297,7 +306,6 @@ def _verified_swap(task, a: str, b: str, budget: list):
 
     if dnf(task.goal) != frozenset(task.goal):
         return None
-    index = {act.name: k for k, act in enumerate(task.actions)}
     action_map = []
     for act in task.actions:
         budget[0] -= 1 + len(act.effects)
