@@ -23,6 +23,7 @@ import heapq
 import itertools
 import time
 
+from ..belief.update import known
 from ..ground.task import holds
 from .belief_landmarks import landmark_bound
 from .belief_pdb import PatternBound
@@ -115,7 +116,7 @@ class ReferencePlanner(ConformantPlanner):
                 return PlanResult(LIMIT, stats={"expanded": expanded}, message="time limit")
             if lim.max_beliefs is not None and len(g) > lim.max_beliefs:
                 return PlanResult(LIMIT, stats={"expanded": expanded}, message="memory limit")
-            known_true, known_false = _known(b)
+            known_true, known_false = known(b, len(task.fluents))
             for ai, a in enumerate(task.actions):
                 pre = a.pre
                 if len(pre) == 1:  # one conjunction: it holds in every state iff on what is known
@@ -152,11 +153,3 @@ class ReferencePlanner(ConformantPlanner):
             return tuple(self.task.actions[ai].name for ai, _ in steps)
         return sym.unfold(steps)
 
-
-def _known(belief) -> tuple:
-    """(fluents true in every state, fluents false in every state)."""
-    every, some = -1, 0
-    for s in belief:
-        every &= s
-        some |= s
-    return every, ~some

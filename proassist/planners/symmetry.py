@@ -83,31 +83,28 @@ class Symmetries:
             for b in objects[i + 1:]:
                 if sig[a] != sig[b] or self._same_class(a, b) or budget[0] <= 0:
                     continue
-                swap = _verified_swap(task, index, a, b, budget)
+                swap = _swap(task, index, a, b, budget)
                 if swap is not None:
                     self.swaps.append(swap)
                     self._join(a, b)
-        # within a class every swap is a symmetry (a conjugate of the verified ones);
-        # they are checked all the same, and unbounded, as the class is known
-        extra = []
+        position = {o: k for k, o in enumerate(objects)}
+        ordered = [sorted(c, key=position.__getitem__) for c in self._classes]
+        # within a class every swap is a symmetry (a conjugate of the verified ones),
+        # so the others are made without checking them again
         have = {frozenset(s.objects) for s in self.swaps}
-        for cls in self._classes:
-            ordered = sorted(cls, key=objects.index)
-            for i, a in enumerate(ordered):
-                for b in ordered[i + 1:]:
+        for cls in ordered:
+            for i, a in enumerate(cls):
+                for b in cls[i + 1:]:
                     if frozenset((a, b)) not in have:
-                        swap = _verified_swap(task, index, a, b, [float("inf")])
-                        if swap is not None:
-                            extra.append(swap)
-        self.swaps.extend(extra)
+                        self.swaps.append(_swap(task, index, a, b))
         self._views = _views(task, self._classes)
         self._ordered = []
-        for c in self._classes:
+        for cls in ordered:
             cmask = 0
             for bit, pairs in self._views.items():
-                if any(o in c for o, _ in pairs):
+                if any(o in cls for o, _ in pairs):
                     cmask |= bit
-            self._ordered.append((sorted(c, key=objects.index), cmask))
+            self._ordered.append((cls, cmask))
         self._tree, self._words = self._whole_group()
         self._swap_index = {}
         for k, sw in enumerate(self.swaps):
@@ -276,9 +273,10 @@ def _occurrences(task) -> dict:
     return {o: frozenset(c.items()) for o, c in sig.items()}
 
 
-def _verified_swap(task, index: dict, a: str, b: str, budget: list):
-    """The swap of a and b if it maps the task onto itself, else None; ``index``:
-    action name -> position, ``budget``: [checks left], spent here."""
+def _swap(task, index: dict, a: str, b: str, budget: list | None = None):
+    """The swap of a and b. With a ``budget`` ([checks left], spent here) it is
+    checked to map the task onto itself (else None); without, the caller knows it
+    does. ``index``: action name -> position."""
     swap = {a: b, b: a}
 
     def atom(x):
@@ -286,7 +284,7 @@ def _verified_swap(task, index: dict, a: str, b: str, budget: list):
         return pred, tuple(swap.get(o, o) for o in args)
 
     statics = set(task.static_facts)
-    if any(atom(x) not in statics for x in statics):
+    if budget is not None and any(atom(x) not in statics for x in statics):
         return None
     perm = []
     for x in task.atoms:
@@ -294,6 +292,16 @@ def _verified_swap(task, index: dict, a: str, b: str, budget: list):
         if j is None:
             return None
         perm.append(j)
+    action_map = [index.get(_rename(act.name, swap)) for act in task.actions]
+    if None in action_map or (budget is not None and not _maps_onto_itself(task, perm, action_map, budget)):
+        return None
+    pairs = [(i, j) for i, j in enumerate(perm) if i < j]
+    return Swap((a, b), pairs, action_map)
+
+
+def _maps_onto_itself(task, perm: list, action_map: list, budget: list) -> bool:
+    """Do the fluent and action permutations map the goal onto the goal and every
+    action onto one of the same cost, precondition and effects?"""
 
     def mask(m: int) -> int:
         out = 0
@@ -305,21 +313,15 @@ def _verified_swap(task, index: dict, a: str, b: str, budget: list):
         return frozenset((mask(p), mask(n)) for p, n in d)
 
     if dnf(task.goal) != frozenset(task.goal):
-        return None
-    action_map = []
-    for act in task.actions:
+        return False
+    for act, k in zip(task.actions, action_map):
         budget[0] -= 1 + len(act.effects)
         if budget[0] < 0:
-            return None
-        k = index.get(_rename(act.name, swap))
-        if k is None:
-            return None
+            return False
         other = task.actions[k]
         if other.cost != act.cost or dnf(act.pre) != frozenset(other.pre):
-            return None
+            return False
         mapped = {(mask(e.cond_pos), mask(e.cond_neg), mask(e.add), mask(e.delete)) for e in act.effects}
         if mapped != {(e.cond_pos, e.cond_neg, e.add, e.delete) for e in other.effects}:
-            return None
-        action_map.append(k)
-    pairs = [(i, j) for i, j in enumerate(perm) if i < j]
-    return Swap((a, b), pairs, action_map)
+            return False
+    return True
