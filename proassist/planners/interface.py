@@ -5,7 +5,8 @@ with a status — never just "no plan". Before a query reaches a backend, states
 are projected onto the fluents H's task can read (goal, preconditions, effect
 conditions): the others never influence what H can do, so the projected belief
 has the same conformant plans and costs, is often much smaller, and transposed
-beliefs share a cache entry.
+beliefs share a cache entry. States that then differ only in goal fluents nothing
+reads are merged into one (world_merge.py), with the same effect.
 """
 
 from __future__ import annotations
@@ -15,6 +16,9 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 
 from ..ground.task import Task, mask_of
+from ..pddl.errors import BeliefTooLarge
+from .plan_check import product_states
+from .world_merge import WorldMerge, read_mask
 
 SOLVED, UNSOLVABLE, LIMIT, FAILED = "solved", "unsolvable", "limit", "failed"
 
@@ -40,14 +44,9 @@ class PlanResult:
 
 
 def relevant_mask(task: Task) -> int:
-    m = 0
+    m = read_mask(task)
     for pos, neg in task.goal:
         m |= pos | neg
-    for a in task.actions:
-        for pos, neg in a.pre:
-            m |= pos | neg
-        for e in a.effects:
-            m |= e.cond_pos | e.cond_neg
     return m
 
 
@@ -61,6 +60,7 @@ class ConformantPlanner(ABC):
         self.task = task
         self.limits = limits
         self.mask = relevant_mask(task)
+        self.merge = WorldMerge(task)
         self.cache: dict = {}
         self.queries = 0
         self.cache_hits = 0
@@ -68,7 +68,7 @@ class ConformantPlanner(ABC):
 
     def project(self, belief) -> frozenset:
         m = self.mask
-        return frozenset(s & m for s in belief)
+        return self.merge(s & m for s in belief)
 
     def solve(self, belief) -> PlanResult:
         """Plan from ``belief``; results are cached by projected belief."""
@@ -111,13 +111,15 @@ class ConformantPlanner(ABC):
         return out
 
     def project_components(self, init) -> tuple:
-        """An ``InitialBelief`` projected like a belief: (base state, [choices of each
-        component that still varies]); components that become constant fold into the base."""
-        m = self.mask
+        """An ``InitialBelief`` projected and merged like a belief: (base state, [choices
+        of each component that still varies]); components that become constant fold into
+        the base. The components share no fluent, so merging the choices of each merges
+        the states of their product (bomb's 2^n armed packages become one world)."""
+        m, merge = self.mask, self.merge
         base = init.init.fixed & ~mask_of(init.init.free) & m
         comps = []
         for comp in init.components:
-            choices = sorted({c & m for c in comp})
+            choices = sorted(merge(c & m for c in comp))
             if len(choices) == 1:
                 base |= choices[0]
             else:
@@ -127,10 +129,19 @@ class ConformantPlanner(ABC):
     def solve_init(self, init) -> PlanResult:
         """Plan from an initial belief given as an ``InitialBelief`` (constraints).
 
-        The default lists its states (BeliefTooLarge over its cap); planners that
-        can work from the constraints themselves override this.
+        The default lists the states of its projected, merged product (BeliefTooLarge
+        when they are more than its cap); planners that can work from the constraints
+        themselves override this.
         """
-        return self.solve(init.states())
+        base, comps = self.project_components(init)
+        states = product_states(base, comps, init.cap)
+        if states is None:
+            size = 1
+            for choices in comps:
+                size *= len(choices)
+            raise BeliefTooLarge(size, init.cap, "initial belief" if size == init.size
+                                 else f"initial belief ({init.size} states, merged to {size})")
+        return self.solve(states)
 
     @abstractmethod
     def _solve(self, belief: frozenset) -> PlanResult:

@@ -78,7 +78,7 @@ class ReferencePlanner(ConformantPlanner):
 
     def _search(self, start: frozenset, deadline) -> PlanResult:
         task, lim = self.task, self.limits
-        goal, mask = task.goal, self.mask
+        goal, mask, merge = task.goal, self.mask, self.merge
         self.patterns_suffice = False
         h0 = self.heuristic(start)
         if self.patterns is not None and 0 < h0 < INF:
@@ -125,7 +125,7 @@ class ReferencePlanner(ConformantPlanner):
                         continue
                 elif not all(a.applicable(s) for s in b):
                     continue
-                nb = frozenset(a.apply(s) & mask for s in b)  # stay projected (interface.py)
+                nb = merge(a.apply(s) & mask for s in b)  # stay projected (interface.py)
                 swaps = ()
                 if sym is not None:  # one belief per class of symmetric ones (symmetry.py)
                     nb, swaps = sym.representative(nb)

@@ -1,0 +1,51 @@
+"""Worlds of a belief that differ only in goal fluents nothing reads are one world."""
+
+from __future__ import annotations
+
+from ..ground.task import Task
+
+
+def read_mask(task: Task) -> int:
+    """The fluents some precondition or effect condition reads."""
+    m = 0
+    for a in task.actions:
+        for pos, neg in a.pre:
+            m |= pos | neg
+        for e in a.effects:
+            m |= e.cond_pos | e.cond_neg
+    return m
+
+
+class WorldMerge:
+    """Merges the states of a belief that differ only in goal fluents nothing reads.
+
+    No precondition and no effect condition reads such a fluent, so two states that
+    agree on every other fluent run through any plan alike, and each of those fluents
+    ends with the value the last effect on it gave, in both, or else with its value
+    at the start. With one conjunctive goal, a plan reaches it from both exactly when
+    it reaches it from one state that holds a positive goal fluent where both do and a
+    negated one where either does: the belief with that state instead has the same
+    conformant plans at the same costs. Bomb's armed packages, uts's visited nodes,
+    comm's delivered packets are such fluents.
+    """
+
+    def __init__(self, task: Task):
+        pos = neg = 0
+        if len(task.goal) == 1:  # a disjunctive goal may be reached by different disjuncts
+            read = read_mask(task)
+            pos, neg = task.goal[0]
+            pos, neg = pos & ~read & ~neg, neg & ~read & ~pos
+        self.all_true, self.any_true = pos, neg
+        self.free = pos | neg
+
+    def __call__(self, states) -> frozenset:
+        free = self.free
+        if not free:
+            return frozenset(states)
+        all_true, any_true = self.all_true, self.any_true
+        merged = {}
+        for s in states:
+            core = s & ~free
+            m = merged.get(core)
+            merged[core] = s if m is None else core | (m & s & all_true) | ((m | s) & any_true)
+        return frozenset(merged.values())
