@@ -1,5 +1,6 @@
-"""Object swaps that map H's task onto itself (planners/symmetry.py), and the
-reference planner's search over one belief per class of symmetric ones."""
+"""Object swaps and mirrors that map H's task onto itself (planners/symmetry.py,
+colour_refinement.py), and the reference planner's search over one belief per class
+of symmetric ones."""
 
 from __future__ import annotations
 
@@ -26,13 +27,12 @@ def visit_problem(goal: str, init: str = "") -> str:
       (:init {init}) (:goal (and {goal})))"""
 
 
-def renamed_state(task, s: int, a: str, b: str) -> int:
-    """The state with objects a and b exchanged, computed from the atoms' names."""
-    swap = {a: b, b: a}
+def renamed_state(task, s: int, mapping: dict) -> int:
+    """The state with its objects renamed by ``mapping``, computed from the atoms' names."""
     out = 0
     for i in iter_bits(s):
         pred, args = task.atoms[i]
-        out |= 1 << task.index[(pred, tuple(swap.get(x, x) for x in args))]
+        out |= 1 << task.index[(pred, tuple(mapping.get(x, x) for x in args))]
     return out
 
 
@@ -65,14 +65,49 @@ class TestWhichSwapsAreSymmetries:
             frozenset((f"n{i}", f"n{j}")) for i in range(1, 7) for j in range(i + 1, 7)}
 
 
-@pytest.mark.parametrize("inst", ["uts/uts_k-03", "logistics/logistics_p-p4-2-2", "bt/bomb_b10-t5"])
+class TestMirrors:
+    def test_a_grid_mirrored_along_the_diagonal_of_robot_and_trash(self):
+        """dispose-06-01: the robot starts on p3-3, the trash is on p2-2; nothing else is
+        alike, so the one symmetry is p_i-j <-> p_j-i."""
+        _, ct, _ = grounded(*cff_files(BENCH / "dispose" / "dispose-06-01"))
+        sym = Symmetries(ct.task)
+        assert sym.classes == [] and len(sym.mirrors) == 1
+        expected = {f"p{i}-{j}": f"p{j}-{i}" for i in range(1, 7) for j in range(1, 7) if i != j}
+        assert sym.swaps[sym.mirrors[0]].mapping == expected
+
+    def test_a_line_reversed(self):
+        _, ct, _ = grounded(*cff_files(BENCH / "uts" / "uts_l-08"))
+        sym = Symmetries(ct.task)
+        assert [sym.swaps[k].mapping for k in sym.mirrors] == [{f"n{k}": f"n{17 - k}" for k in range(1, 17)}]
+
+    def test_cities_exchanged_with_their_places_and_trucks(self):
+        """logistics_p-p4-3-3: three cities alike, each with a truck and four places;
+        the mirrors are two exchanges of cities, beside the swaps of alike packages."""
+        _, ct, _ = grounded(*cff_files(BENCH / "logistics" / "logistics_p-p4-3-3"))
+        sym = Symmetries(ct.task)
+        cities = [sorted(o for o in sym.swaps[k].mapping if o.startswith("c")) for k in sym.mirrors]
+        assert cities == [["c0", "c1"], ["c1", "c2"]]
+        for k in sym.mirrors:  # a city's truck and places go with it
+            m = sym.swaps[k].mapping
+            x, y = sorted(o[1:] for o in m if o.startswith("c"))
+            assert m[f"t{x}"] == f"t{y}" and all(m[m[o]] == o for o in m)
+            assert {m[f"l{x}{i}"][:2] for i in range(4)} == {f"l{y}"}
+
+    def test_none_where_nothing_is_symmetric(self):
+        for inst in ("blocksworld/ipc08-blocks-4", "grid/grid_small_rnd_k3_s2"):
+            _, ct, _ = grounded(*cff_files(BENCH / inst))
+            assert Symmetries(ct.task).mirrors == [], inst
+
+
+@pytest.mark.parametrize("inst", ["uts/uts_k-03", "logistics/logistics_p-p4-2-2", "bt/bomb_b10-t5",
+                                  "dispose/dispose-04-01", "uts/uts_l-05", "logistics/logistics_p-p4-3-3"])
 def test_swap_on_bitsets_is_the_renaming_of_atoms(inst):
     _, ct, ib = grounded(*cff_files(BENCH / inst))
     rng = random.Random(7)
     states = list(ib.states())[:20] + [rng.getrandbits(len(ct.task.fluents)) for _ in range(20)]
     for sw in Symmetries(ct.task).swaps:
         for s in states:
-            assert sw.state(s) == renamed_state(ct.task, s, *sw.objects)
+            assert sw.state(s) == renamed_state(ct.task, s, sw.mapping)
 
 
 def reachable_beliefs(task, b0, n: int, seed: int) -> list:
@@ -90,7 +125,8 @@ def reachable_beliefs(task, b0, n: int, seed: int) -> list:
     return out
 
 
-@pytest.mark.parametrize("inst", ["uts/uts_k-02", "uts/uts_k-04", "logistics/logistics_p-p3-3-3"])
+@pytest.mark.parametrize("inst", ["uts/uts_k-02", "uts/uts_k-04", "logistics/logistics_p-p3-3-3",
+                                  "uts/uts_l-05", "logistics/logistics_p-p4-3-3"])
 def test_representative_is_an_image_of_the_belief(inst):
     _, ct, ib = grounded(*cff_files(BENCH / inst))
     sym = Symmetries(ct.task)
@@ -98,11 +134,11 @@ def test_representative_is_an_image_of_the_belief(inst):
         rep, applied = sym.representative(b)
         image = set(b)
         for k in applied:
-            image = {renamed_state(ct.task, s, *sym.swaps[k].objects) for s in image}
+            image = {renamed_state(ct.task, s, sym.swaps[k].mapping) for s in image}
         assert image == set(rep)
 
 
-@pytest.mark.parametrize("inst", ["uts/uts_k-02", "logistics/logistics_p-p3-3-3"])
+@pytest.mark.parametrize("inst", ["uts/uts_k-02", "logistics/logistics_p-p3-3-3", "dispose/dispose-04-01"])
 def test_small_groups_give_one_representative_per_class(inst):
     """Up to WHOLE_GROUP elements the representative is canonical: any swap of the
     belief has the same one."""
@@ -115,7 +151,8 @@ def test_small_groups_give_one_representative_per_class(inst):
 
 
 @pytest.mark.parametrize("inst", ["uts/uts_k-02", "uts/uts_k-03", "coins/coins_p-01",
-                                  "logistics/logistics_p-p2-2-4", "bt/bomb_b5-t5", "safe/safe_safe-5"])
+                                  "logistics/logistics_p-p2-2-4", "bt/bomb_b5-t5", "safe/safe_safe-5",
+                                  "uts/uts_l-03", "dispose/dispose-03-01"])
 def test_search_with_symmetries_keeps_the_optimum_and_plans_validate(inst):
     folder = BENCH / inst
     _, ct, ib = grounded(*cff_files(folder))
@@ -124,7 +161,7 @@ def test_search_with_symmetries_keeps_the_optimum_and_plans_validate(inst):
     without = ReferencePlanner(ct.task, Limits(time_s=30), symmetry=False).solve(ib.states())
     assert with_sym.status == without.status == SOLVED
     assert with_sym.cost == without.cost
-    if inst in ("uts/uts_k-02", "coins/coins_p-01", "bt/bomb_b5-t5", "safe/safe_safe-5"):
+    if inst in ("uts/uts_k-02", "coins/coins_p-01", "bt/bomb_b5-t5", "safe/safe_safe-5", "uts/uts_l-03"):
         assert with_sym.cost == bfs_length(ct.task, ib.states())
     m = load_conformant(*cff_files(folder))
     v = validate_conformant(m.domain, m.problem, list(with_sym.plan))  # real actions, mapped back

@@ -12,8 +12,8 @@ and the landmarks LM-cut finds from all the states priced together
 (belief_landmarks.py), which sees that different worlds need different actions.
 Where the projections alone give the largest bound at a start of more than
 SMALL_BELIEF states, the other two are not computed in that search.
-Where objects are interchangeable (symmetry.py: swaps of two objects that map the
-task onto itself), each new belief is replaced by a representative of its class,
+Where objects are symmetric (symmetry.py: swaps of two objects, and mirrors, that
+map the task onto itself), each new belief is replaced by a representative of its class,
 and the plan found over representatives is mapped back to real actions.
 """
 

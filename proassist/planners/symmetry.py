@@ -1,4 +1,4 @@
-"""Interchangeable objects: transpositions of two objects that map the task onto itself.
+"""Symmetric objects: swaps of two objects, and mirrors, that map the task onto itself.
 
 A permutation σ of the fluents is a symmetry of H's task when it maps every action
 onto an action of the same cost (precondition and conditional effects renamed) and
@@ -6,17 +6,20 @@ the goal onto the goal. Then σ maps the conformant plans from a belief b onto t
 from σ(b), and b and σ(b) cost the same: a search may keep one belief per class
 (orbit search). The start belief need not be symmetric itself.
 
-Candidates are the swaps of two objects; each is checked on the ground task itself
-(every action, the goal, the static facts), so what the grounder pruned or a constant
-in a schema cannot make a wrong one pass. Swaps that pass generate the symmetric
-group of each class of interchangeable objects (uts_k's nodes: every node of a
-complete graph looks alike).
+Candidates are the swaps of two objects, and involutions of many found by colour
+refinement (colour_refinement.py: a grid's mirror along its diagonal, a line's
+reversal, logistics' exchange of two cities with their trucks and places); each is
+checked on the ground task itself (every action, the goal, the static facts), so what
+the grounder pruned or a constant in a schema cannot make a wrong one pass. Swaps that
+pass generate the symmetric group of each class of interchangeable objects (uts_k's
+nodes: every node of a complete graph looks alike).
 
 A belief's representative is the least of its images (as a sorted tuple of states)
 where the group is small enough to make them all, a canonical form; beyond, each
 class is sorted by an invariant of its objects and alike neighbours are swapped
 greedily, which is not canonical (two symmetric beliefs may end at different
-representatives, which only costs duplicates). Either way the representative is a
+representatives, which only costs duplicates; the mirrors are left out there: in
+logistics_p-p4-3-3 their images cost more than the duplicates they saved). Either way the representative is a
 symmetric image of the belief, which is what optimality needs.
 """
 
@@ -26,6 +29,7 @@ import math
 from collections import Counter
 
 from ..ground.task import iter_bits
+from .colour_refinement import candidate_involutions
 
 # a greedy pass costs an image of the belief per pair of alike neighbours; in
 # safe-100 all 99 untried combinations stay alike and the passes found nothing while
@@ -42,19 +46,21 @@ def _parts(action_name: str) -> list:
     return action_name[1:-1].split(" ")
 
 
-def _rename(name: str, swap: dict) -> str:
+def _rename(name: str, mapping: dict) -> str:
     parts = _parts(name)
-    return "(" + " ".join([parts[0]] + [swap.get(p, p) for p in parts[1:]]) + ")"
+    return "(" + " ".join([parts[0]] + [mapping.get(p, p) for p in parts[1:]]) + ")"
 
 
 class Swap:
-    """One verified transposition: its fluent pairs grouped by distance (for fast
-    delta swaps on bitsets) and its action permutation (for mapping plans back)."""
+    """One verified involution of the objects (a swap of two, or a mirror): the
+    objects it moves, its fluent pairs grouped by distance (for fast delta swaps on
+    bitsets) and its action permutation (for mapping plans back)."""
 
-    __slots__ = ("objects", "groups", "action_map")
+    __slots__ = ("mapping", "objects", "groups", "action_map")
 
-    def __init__(self, objects: tuple, pairs: list, action_map: list):
-        self.objects = objects
+    def __init__(self, mapping: dict, pairs: list, action_map: list):
+        self.mapping = mapping
+        self.objects = tuple(mapping)  # a swap of two: (a, b)
         self.action_map = action_map
         by_shift: dict = {}
         for i, j in pairs:  # i < j
@@ -83,7 +89,7 @@ class Symmetries:
             for b in objects[i + 1:]:
                 if sig[a] != sig[b] or self._same_class(a, b) or budget[0] <= 0:
                     continue
-                swap = _swap(task, index, a, b, budget)
+                swap = _involution(task, index, {a: b, b: a}, budget)
                 if swap is not None:
                     self.swaps.append(swap)
                     self._join(a, b)
@@ -96,7 +102,17 @@ class Symmetries:
             for i, a in enumerate(cls):
                 for b in cls[i + 1:]:
                     if frozenset((a, b)) not in have:
-                        self.swaps.append(_swap(task, index, a, b))
+                        self.swaps.append(_involution(task, index, {a: b, b: a}))
+        self._swap_index = {}
+        for k, sw in enumerate(self.swaps):
+            a, b = sw.objects
+            self._swap_index[(a, b)] = self._swap_index[(b, a)] = k
+        self.mirrors = []  # indices into swaps
+        for mapping in candidate_involutions(task, objects, sig, self._same_class):
+            mirror = _involution(task, index, mapping, budget)
+            if mirror is not None:
+                self.mirrors.append(len(self.swaps))
+                self.swaps.append(mirror)
         self._views = _views(task, self._classes)
         self._ordered = []
         for cls in ordered:
@@ -106,10 +122,6 @@ class Symmetries:
                     cmask |= bit
             self._ordered.append((cls, cmask))
         self._tree, self._words = self._whole_group()
-        self._swap_index = {}
-        for k, sw in enumerate(self.swaps):
-            a, b = sw.objects
-            self._swap_index[(a, b)] = self._swap_index[(b, a)] = k
 
     @property
     def classes(self) -> list:
@@ -178,23 +190,24 @@ class Symmetries:
         return frozenset(key), applied
 
     def _whole_group(self) -> tuple:
-        """The group generated by the swaps as a breadth-first tree, each element
-        reached from an earlier one by one swap: ([(parent, swap)], words), or
-        (None, None) when it has more than WHOLE_GROUP elements."""
+        """The group generated by the swaps and mirrors as a breadth-first tree, each
+        element reached from an earlier one by one of them: ([(parent, swap)], words),
+        or (None, None) when it has more than WHOLE_GROUP elements."""
         size = 1
         for cls, _ in self._ordered:
             size *= math.factorial(len(cls))
         if not self.swaps or size > WHOLE_GROUP:
             return None, None
-        objs = tuple(o for cls, _ in self._ordered for o in cls)
+        objs = tuple(dict.fromkeys(o for sw in self.swaps for o in sw.objects))
         seen = {objs: 0}
         order = [objs]
         tree, words = [], [[]]
         for e, labels in enumerate(order):
             for k, sw in enumerate(self.swaps):
-                a, b = sw.objects
-                nxt = tuple(b if x == a else a if x == b else x for x in labels)
+                nxt = tuple(sw.mapping.get(x, x) for x in labels)
                 if nxt not in seen:
+                    if len(order) == WHOLE_GROUP:
+                        return None, None
                     seen[nxt] = len(order)
                     order.append(nxt)
                     tree.append((e, k))
@@ -273,15 +286,15 @@ def _occurrences(task) -> dict:
     return {o: frozenset(c.items()) for o, c in sig.items()}
 
 
-def _swap(task, index: dict, a: str, b: str, budget: list | None = None):
-    """The swap of a and b. With a ``budget`` ([checks left], spent here) it is
-    checked to map the task onto itself (else None); without, the caller knows it
-    does. ``index``: action name -> position."""
-    swap = {a: b, b: a}
+def _involution(task, index: dict, mapping: dict, budget: list | None = None):
+    """The renaming of the objects by ``mapping`` (its own inverse; unnamed objects stay).
+    With a ``budget`` ([checks left], spent here) it is checked to map the task onto
+    itself (else None); without, the caller knows it does. ``index``: action name ->
+    position."""
 
     def atom(x):
         pred, args = x
-        return pred, tuple(swap.get(o, o) for o in args)
+        return pred, tuple(mapping.get(o, o) for o in args)
 
     statics = set(task.static_facts)
     if budget is not None and any(atom(x) not in statics for x in statics):
@@ -292,11 +305,11 @@ def _swap(task, index: dict, a: str, b: str, budget: list | None = None):
         if j is None:
             return None
         perm.append(j)
-    action_map = [index.get(_rename(act.name, swap)) for act in task.actions]
+    action_map = [index.get(_rename(act.name, mapping)) for act in task.actions]
     if None in action_map or (budget is not None and not _maps_onto_itself(task, perm, action_map, budget)):
         return None
     pairs = [(i, j) for i, j in enumerate(perm) if i < j]
-    return Swap((a, b), pairs, action_map)
+    return Swap(mapping, pairs, action_map)
 
 
 def _maps_onto_itself(task, perm: list, action_map: list, budget: list) -> bool:
