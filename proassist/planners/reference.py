@@ -117,6 +117,7 @@ class ReferencePlanner(ConformantPlanner):
             if lim.max_beliefs is not None and len(g) > lim.max_beliefs:
                 return PlanResult(LIMIT, stats={"expanded": expanded}, message="memory limit")
             known_true, known_false = known(b, len(task.fluents))
+            images = {}  # successors several actions lead to get one representative
             for ai, a in enumerate(task.actions):
                 pre = a.pre
                 if len(pre) == 1:  # one conjunction: it holds in every state iff on what is known
@@ -126,9 +127,14 @@ class ReferencePlanner(ConformantPlanner):
                 elif not all(a.applicable(s) for s in b):
                     continue
                 nb = merge(a.apply(s) & mask for s in b)  # stay projected (interface.py)
+                if nb == b:
+                    continue  # a self-loop (uts: a travel from where no world is)
                 swaps = ()
                 if sym is not None:  # one belief per class of symmetric ones (symmetry.py)
-                    nb, swaps = sym.representative(nb)
+                    rep = images.get(nb)
+                    if rep is None:
+                        rep = images[nb] = sym.representative(nb)
+                    nb, swaps = rep
                 ng = gb + a.cost
                 if ng < g.get(nb, INF):
                     if deadline is not None and time.perf_counter() > deadline:

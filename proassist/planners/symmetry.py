@@ -168,15 +168,17 @@ class Symmetries:
         ties = []
         for cls, cmask in self._ordered:
             sig = self._signatures(states, cmask)
-            for i, slot in enumerate(cls):
-                best = min(cls[i:], key=lambda o: sig.get(o, ()))
-                if sig.get(best, ()) != sig.get(slot, ()):
-                    k = self._swap_index[(slot, best)]
+            keys = [sig.get(o, ()) for o in cls]  # follow the objects as they are swapped
+            n = len(cls)
+            for i in range(n - 1):
+                j = min(range(i, n), key=keys.__getitem__)
+                if keys[j] != keys[i]:
+                    k = self._swap_index[(cls[i], cls[j])]
                     states = list(map(self.swaps[k].state, states))
                     applied.append(k)
-                    sig[slot], sig[best] = sig.get(best, ()), sig.get(slot, ())
-            ties.extend(self._swap_index[(a, b)] for a, b in zip(cls, cls[1:])
-                        if sig.get(a, ()) == sig.get(b, ()))
+                    keys[i], keys[j] = keys[j], keys[i]
+            ties.extend(self._swap_index[(cls[i], cls[i + 1])] for i in range(n - 1)
+                        if keys[i] == keys[i + 1])
         key = tuple(sorted(states))
         improved = 0 < len(ties) <= MAX_TIES
         while improved:
