@@ -134,3 +134,15 @@ def test_over_the_cap_even_merged_says_so():
     with pytest.raises(BeliefTooLarge, match=r"initial belief \(15309 states, merged to 896\) too large: "
                                              r"896 states exceed the cap of 100"):
         ReferencePlanner(ct.task).solve_init(InitialBelief(ct.init, 100))
+
+
+def test_uts_k05_is_solved_once_meeting_worlds_merge():
+    """uts_k-05 (10 nodes, a complete graph): 10 starts, then 18 travels gather the
+    worlds at one node and tour from there — Conformant-FF's 28. Merged, the worlds that
+    met are one, and the search needs 529 expansions (measured); without merging,
+    37,103 in 300 s did not reach the goal (docs/pddl-frontend.md)."""
+    model, ct, ib = grounded(*cff_files(BENCH / "uts" / "uts_k-05"))
+    r = ReferencePlanner(ct.task, Limits(time_s=60, expansions=2_000)).solve(ib.states())
+    assert r.status == SOLVED and r.cost == cff_reference()["uts/uts_k-05"][1] == 28
+    v = validate_conformant(model.domain, model.problem, list(r.plan))
+    assert v.valid and v.cost == 28
