@@ -13,6 +13,7 @@ from proassist.ground.task import iter_bits
 from proassist.planners.belief_pdb import PatternBound, ProjectionTable, closed_patterns
 from proassist.planners.hmax import INF
 from proassist.planners.interface import relevant_mask
+from proassist.planners.symmetry import Symmetries
 
 
 def bench(name: str):
@@ -109,6 +110,29 @@ def test_a_table_on_trial_gives_up_on_state_checks():
     trial.max_checks = 10 * 10 * 5  # five beliefs of B0's size
     assert trial.value(b0) == 0 and trial.given_up
     assert trial.checks > trial.max_checks >= trial.checks - 10 * 10
+
+
+def test_images_of_a_given_up_pattern_are_not_tried_again(monkeypatch):
+    """uts_k-05: B0 (a world at each node) is fixed by every swap of nodes, so the
+    closure of visited(n2) overflows as that of visited(n1) does; with the symmetries
+    only one of them is explored, and the bound (no table left) is the same."""
+    task, b0 = bench("uts/uts_k-05")
+    b0 = frozenset(s & relevant_mask(task) for s in b0)
+    explored = []
+    original = ProjectionTable._explore
+
+    def counting(self, root, deadline):
+        explored.append(self.pattern)
+        return original(self, root, deadline)
+
+    monkeypatch.setattr(ProjectionTable, "_explore", counting)
+    plain = PatternBound(task, relevant_mask(task))
+    assert plain(b0) == 0 and plain.tables == []
+    tried_plain, explored[:] = list(explored), []
+    with_sym = PatternBound(task, relevant_mask(task))
+    with_sym.symmetries = Symmetries(task).generators()
+    assert with_sym(b0) == 0 and with_sym.tables == []
+    assert len(explored) == 1 < len(tried_plain)
 
 
 BFS_INSTANCES = ["bt/bomb_b5-t5", "coins/coins_p-01", "comm/comm_c-01", "safe/safe_safe-5",

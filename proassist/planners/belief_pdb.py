@@ -82,6 +82,19 @@ def wider(task: Task, depends: dict, mask: int, pattern: int) -> int:
     return close(depends, pattern | (pre & mask))
 
 
+def _orbit(pattern: int, generators: list) -> set:
+    """The images of ``pattern`` under the group the bit permutations generate."""
+    seen, todo = {pattern}, [pattern]
+    while todo:
+        p = todo.pop()
+        for g in generators:
+            q = g(p)
+            if q not in seen:
+                seen.add(q)
+                todo.append(q)
+    return seen
+
+
 class ProjectionTable:
     """The exact conformant cost of abstract beliefs of one closed pattern."""
 
@@ -200,28 +213,41 @@ class PatternBound:
         self.integral = all(float(a.cost).is_integer() for a in task.actions)
         self.tables = None
         self.deadline = None
+        # permutations of the fluents that map the task onto itself (the planner's
+        # symmetries): a pattern's image under one that also fixes the first belief
+        # gives up exactly when the pattern does, and is not explored again
+        self.symmetries: list = []
 
     def prepare(self, belief) -> None:
         task, cap, mask = self.task, self.cap, self.mask
         full = [int(a.cost) if self.integral else Fraction(a.cost) for a in task.actions]
         spent = 0
+        fixing = [g for g in self.symmetries if set(map(g, belief)) == set(belief)]
+        overflowed: dict = {}  # pattern -> the work its trial (or its image's) gave up after
 
-        def table(pattern: int, costs: list) -> ProjectionTable:
+        def table(pattern: int, costs: list) -> ProjectionTable | None:
+            """The table of ``pattern``, or None when it is given up."""
             nonlocal spent
+            if pattern in overflowed:
+                spent += overflowed[pattern]
+                return None
             t = ProjectionTable(task, pattern, costs, cap)
             t.max_checks = PREPARE_CHECKS
             t.value(belief, self.deadline)
             t.max_checks = None
-            if t.given_up:  # the explorations that pay off are bounded by the cap
-                spent += t.work
-            return t
+            if not t.given_up:
+                return t
+            spent += t.work  # the explorations that pay off are bounded by the cap
+            for image in _orbit(pattern, fixing):
+                overflowed.setdefault(image, t.work)
+            return None
 
         depends = _depends(task, mask)
         tables = []
         for p in closed_patterns(task, mask, depends):  # at full costs first, to order them
             if spent <= self.budget:
                 t = table(p, full)
-                if not t.given_up:
+                if t is not None:
                     tables.append(t)
         for k in range(len(tables)):  # widened a layer at a time while they stay small
             while spent <= self.budget:
@@ -229,7 +255,7 @@ class PatternBound:
                 if p == tables[k].pattern:
                     break
                 trial = table(p, full)
-                if trial.given_up:
+                if trial is None:
                     break
                 tables[k] = trial
         by_pattern = {t.pattern: t for t in tables}
@@ -239,7 +265,7 @@ class PatternBound:
         for k, t in enumerate(order):  # the saturated cost partitioning
             if k > 0:
                 t = table(t.pattern, left)
-                if t.given_up:
+                if t is None:
                     continue
             need = t.saturated(len(left))
             t.recost(need)

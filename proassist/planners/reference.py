@@ -80,6 +80,10 @@ class ReferencePlanner(ConformantPlanner):
         task, lim = self.task, self.limits
         goal, mask, merge = task.goal, self.mask, self.merge
         self.patterns_suffice = False
+        if self.use_symmetry and self._symmetries is None:
+            self._symmetries = Symmetries(task)
+            if self.patterns is not None:  # before its first call: it prepares then
+                self.patterns.symmetries = self._symmetries.generators()
         h0 = self.heuristic(start)
         if self.patterns is not None and 0 < h0 < INF:
             # any one of the bounds keeps A* optimal (see SMALL_BELIEF)
@@ -90,8 +94,6 @@ class ReferencePlanner(ConformantPlanner):
             else:
                 why = "a projection of the task has no conformant plan"
             return PlanResult(UNSOLVABLE, stats={"expanded": 0}, message=why)
-        if self.use_symmetry and self._symmetries is None:
-            self._symmetries = Symmetries(task)
         sym = self._symmetries or None  # no swap at all: the plain search, at no cost
         g = {start: 0.0}
         hval = {start: h0}  # also of the dead-end beliefs, which are never stored in g

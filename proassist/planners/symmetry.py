@@ -123,6 +123,12 @@ class Symmetries:
             self._ordered.append((cls, cmask))
         self._tree, self._words = self._whole_group()
 
+    def generators(self) -> list:
+        """Bit permutations (``Swap.state``) that generate the group: the swaps of
+        neighbours in each class, and the mirrors."""
+        ks = [self._swap_index[(a, b)] for cls, _ in self._ordered for a, b in zip(cls, cls[1:])]
+        return [self.swaps[k].state for k in ks + self.mirrors]
+
     @property
     def classes(self) -> list:
         return [sorted(c) for c in self._classes]
