@@ -92,6 +92,38 @@ def test_never_above_the_exact_distance(name):
     assert any(lmcut(t) > hmax(t) for t in checked) or name.startswith(("emptyroom", "cube", "safe"))
 
 
+class FromScratch(LMCut):
+    """Checks each incremental update of h_max against h_max computed anew."""
+
+    def __init__(self, task):
+        super().__init__(task)
+        self.updates = 0
+
+    def _lower(self, dist, pcf, cost, cheaper):
+        super()._lower(dist, pcf, cost, cheaper)
+        fresh, _ = self._hmax(self.initial_facts(self.current), cost)
+        assert all(a == b or abs(a - b) <= 1e-9 for a, b in zip(dist, fresh))
+        for o, p in enumerate(pcf):  # each choice is a precondition of largest h_max
+            assert p < 0 or dist[p] == max(dist[q] for q in self.op_pre[o])
+        self.updates += 1
+
+    def _compute(self, s):
+        self.current = s
+        return super()._compute(s)
+
+
+@pytest.mark.parametrize("name", ADMISSIBILITY)
+def test_incremental_h_max_equals_h_max_anew(name):
+    _, ct, ib = grounded(*cff_files(BENCH / name))
+    checker = FromScratch(ct.task)
+    exact = HStar(ct.task, cap=20_000, budget=10**6)
+    for s in sorted(ib.states())[:5]:
+        exact(s)
+    for t in sorted(exact.memo)[:200]:
+        checker(t)
+    assert checker.updates > 0
+
+
 # ------------------------------------------------ the belief's landmark bound
 def test_safe_needs_every_combination():
     # safe-n: one world per right combination, each world's one landmark is trying it

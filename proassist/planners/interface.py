@@ -11,6 +11,7 @@ reads are merged into one (world_merge.py), with the same effect.
 
 from __future__ import annotations
 
+import math
 import time
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
@@ -114,7 +115,7 @@ class ConformantPlanner(ABC):
         """An ``InitialBelief`` projected and merged like a belief: (base state, [choices
         of each component that still varies]); components that become constant fold into
         the base. The components share no fluent, so merging the choices of each merges
-        the states of their product (bomb's 2^n armed packages become one world)."""
+        the states of their product (ring2_r7's 15,309 worlds become 896)."""
         m, merge = self.mask, self.merge
         base = init.init.fixed & ~mask_of(init.init.free) & m
         comps = []
@@ -136,9 +137,7 @@ class ConformantPlanner(ABC):
         base, comps = self.project_components(init)
         states = product_states(base, comps, init.cap)
         if states is None:
-            size = 1
-            for choices in comps:
-                size *= len(choices)
+            size = math.prod(map(len, comps))
             raise BeliefTooLarge(size, init.cap, "initial belief" if size == init.size
                                  else f"initial belief ({init.size} states, merged to {size})")
         return self.solve(states)

@@ -69,6 +69,9 @@ class LMCut:
         for o, pre in enumerate(self.op_pre):
             for f in pre:
                 self.watch[f].append(o)
+        self.ops_of = [[] for _ in self.action_cost]  # action -> its relaxed operators
+        for o, a in enumerate(self.op_action):
+            self.ops_of[a].append(o)
         self.memo: dict = {}
         self.cut_memo: dict = {}  # state -> its cuts, as frozensets of action indices
 
@@ -96,13 +99,10 @@ class LMCut:
         cost = list(self.action_cost)
         total = 0.0
         cuts = []
-        while True:
-            dist, pcf = self._hmax(init, cost)
-            if dist[self.goal_fluent] == INF:
-                return INF
-            if dist[self.goal_fluent] <= EPS:
-                self.cut_memo[s] = tuple(cuts)
-                return total
+        dist, pcf = self._hmax(init, cost)
+        if dist[self.goal_fluent] == INF:
+            return INF
+        while dist[self.goal_fluent] > EPS:
             cut = self._cut(init, pcf, cost)
             actions = frozenset(self.op_action[o] for o in cut)
             m = min(cost[a] for a in actions)
@@ -110,6 +110,9 @@ class LMCut:
             for a in actions:
                 cost[a] -= m
             cuts.append(actions)
+            self._lower(dist, pcf, cost, actions)
+        self.cut_memo[s] = tuple(cuts)
+        return total
 
     def _hmax(self, init: list, cost: list):
         """h_max of every fluent under ``cost``, and each reached operator's
@@ -137,6 +140,40 @@ class LMCut:
                             dist[g] = c
                             heapq.heappush(heap, (c, g))
         return dist, pcf
+
+    def _lower(self, dist: list, pcf: list, cost: list, cheaper) -> None:
+        """h_max and the precondition choices again, in place, after the actions in
+        ``cheaper`` became cheaper: costs only fall, so values only fall, and only
+        from those actions' operators on (the incremental update of Fast Downward's
+        LM-cut). A fact's fall matters to an operator only when the fact was its
+        precondition choice; the operator then takes its largest precondition again."""
+        op_pre, op_add, op_action, watch = self.op_pre, self.op_add, self.op_action, self.watch
+        heap = []
+        for a in cheaper:
+            for o in self.ops_of[a]:
+                if pcf[o] >= 0:
+                    c = dist[pcf[o]] + cost[a]
+                    for g in op_add[o]:
+                        if c < dist[g]:
+                            dist[g] = c
+                            heapq.heappush(heap, (c, g))
+        while heap:
+            d, f = heapq.heappop(heap)
+            if d > dist[f]:
+                continue
+            for o in watch[f]:
+                if pcf[o] != f:
+                    continue
+                top, choice = dist[f], f  # kept on a tie, as the first exploration chose it
+                for q in op_pre[o]:
+                    if dist[q] > top:
+                        top, choice = dist[q], q
+                pcf[o] = choice
+                c = top + cost[op_action[o]]
+                for g in op_add[o]:
+                    if c < dist[g]:
+                        dist[g] = c
+                        heapq.heappush(heap, (c, g))
 
     def _cut(self, init: list, pcf: list, cost: list) -> list:
         """The operators leaving the part reachable from the initial facts

@@ -25,8 +25,8 @@ class WorldMerge:
     at the start. With one conjunctive goal, a plan reaches it from both exactly when
     it reaches it from one state that holds a positive goal fluent where both do and a
     negated one where either does: the belief with that state instead has the same
-    conformant plans at the same costs. Bomb's armed packages, uts's visited nodes,
-    comm's delivered packets are such fluents.
+    conformant plans at the same costs. uts's visited nodes, dispose's disposed
+    objects, comm's and ring's goal atoms are such fluents.
     """
 
     def __init__(self, task: Task):
