@@ -25,7 +25,7 @@ def _edges(task) -> list:
     out += [(("fluent", pred), args) for pred, args in task.atoms]
     for pos, neg in task.goal:
         for sign, m in (("goal", pos), ("goal not", neg)):
-            out += [((sign,) + (task.atoms[i][0],), task.atoms[i][1]) for i in iter_bits(m)]
+            out += [((sign, task.atoms[i][0]), task.atoms[i][1]) for i in iter_bits(m)]
     return out
 
 
@@ -43,7 +43,7 @@ class _Refiner:
         keys, so two isomorphic colourings refine to the same colour names."""
         edges = self.edges
         while True:
-            keys = {o: (c, tuple(sorted((edges[e][0], k, tuple(colours.get(x, -1) for x in edges[e][1]))
+            keys = {o: (c, tuple(sorted((edges[e][0], k, tuple(colours[x] for x in edges[e][1]))
                                         for e, k in self.incident[o])))
                     for o, c in colours.items()}
             ranks = {key: r for r, key in enumerate(sorted(set(keys.values())))}
@@ -78,11 +78,12 @@ def candidate_involutions(task, objects: list, kinds: dict, known) -> list:
     ranks = {k: r for r, k in enumerate(sorted(set(kind_keys.values())))}
     refiner = _Refiner(task, objects)
     base = refiner.refine({o: ranks[kind_keys[o]] for o in objects})
-    descents = [MAX_DESCENTS]
+    descents = MAX_DESCENTS
 
     def match(left: dict, right: dict):
         """Fix the first object of the first open cell on the left, and each object
         of that cell in turn on the right, until the colourings are discrete."""
+        nonlocal descents
         if _shape(left) != _shape(right):
             return None
         open_cells = [c for c, v in _cells(left).items() if len(v) > 1]
@@ -93,8 +94,8 @@ def candidate_involutions(task, objects: list, kinds: dict, known) -> list:
         a = min((o for o in left if left[o] == c), key=order.__getitem__)
         fixed_left = refiner.fix(left, a)
         for b in (o for o in objects if right[o] == c):
-            descents[0] -= 1
-            if descents[0] < 0:
+            descents -= 1
+            if descents < 0:
                 return None
             sigma = match(fixed_left, refiner.fix(right, b))
             if sigma is not None:
@@ -113,7 +114,7 @@ def candidate_involutions(task, objects: list, kinds: dict, known) -> list:
         cell = sorted(cell, key=order.__getitem__)
         a = cell[0]
         for b in cell[1:]:
-            if known(a, b) or root(a) == root(b) or descents[0] <= 0:
+            if known(a, b) or root(a) == root(b) or descents <= 0:
                 continue
             sigma = match(refiner.fix(base, a), refiner.fix(base, b))
             if sigma is None or any(sigma[sigma[o]] != o for o in sigma):

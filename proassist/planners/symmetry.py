@@ -19,8 +19,8 @@ where the group is small enough to make them all, a canonical form; beyond, each
 class is sorted by an invariant of its objects and alike neighbours are swapped
 greedily, which is not canonical (two symmetric beliefs may end at different
 representatives, which only costs duplicates; the mirrors are left out there: in
-logistics_p-p4-3-3 their images cost more than the duplicates they saved). Either way the representative is a
-symmetric image of the belief, which is what optimality needs.
+logistics_p-p4-3-3 their images cost more than the duplicates they saved). Either way
+the representative is a symmetric image of the belief, which is what optimality needs.
 """
 
 from __future__ import annotations
@@ -75,7 +75,7 @@ class Swap:
 
 
 class Symmetries:
-    """The verified object swaps of a task, and a representative of a belief."""
+    """The verified object swaps and mirrors of a task, and a representative of a belief."""
 
     def __init__(self, task, max_checks: int = 2_000_000):
         self.task = task
