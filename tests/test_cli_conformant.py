@@ -136,3 +136,26 @@ def test_a_real_process_exits_2_without_traceback(write):
                        capture_output=True, text=True, timeout=60)
     assert p.returncode == 2, p.stderr
     assert re.match(rf"^{re.escape(prob)}:\d+:\d+: ", p.stderr) and "Traceback" not in p.stderr
+
+
+def test_memory_limit_is_a_limit_exit_3():
+    """A search that outgrows --memory-limit answers "memory limit" with exit 3 instead
+    of being killed (a real process: the cap is the process's own). ipc08-blocks-4's
+    beliefs hold 231 states each; 0.2 GiB is reached in about 4 s."""
+    d = BENCH / "blocksworld" / "ipc08-blocks-4"
+    p = subprocess.run([sys.executable, "-m", "proassist", "conformant", str(d / "domain.pddl"),
+                        str(d / "problem.pddl"), "--planner", "reference", "--json", "--memory-limit", "0.2",
+                        "--time-limit", "120"], capture_output=True, text=True, timeout=200)
+    assert p.returncode == 3, p.stderr
+    rec = json.loads(p.stdout)
+    assert rec["status"] == "limit" and rec["message"] == "memory limit" and rec["time_s"] < 120
+
+
+def test_memory_error_outside_a_search_exit_3(monkeypatch):
+    def exhausted(*args, **kwargs):
+        raise MemoryError
+
+    monkeypatch.setattr("proassist.cli.conformant_cmd.run_conformant", exhausted)
+    monkeypatch.setattr("proassist.cli.conformant_cmd.cap_memory", lambda gib: None)  # not pytest's own
+    r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl")
+    assert r.exit_code == 3 and "out of memory" in r.stderr and "Traceback" not in r.stderr

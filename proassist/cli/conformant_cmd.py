@@ -14,6 +14,7 @@ from ..report.cff_compat import cff_compatible
 from ..report.conformant_run import run_conformant
 from . import exits
 from .guard import guarded
+from .memory_limit import cap_memory, default_gib
 from .planner_opts import cff_option, planner_options
 
 
@@ -33,6 +34,9 @@ from .planner_opts import cff_option, planner_options
               help="List at most this many initial states (reference planner, validator); the native "
                    "planner takes larger beliefs as constraints, and its plan is then checked by its own "
                    "exact check only.")
+@click.option("--memory-limit", type=float, default=None, metavar="GIB",
+              help="Cap the process's memory at GIB GiB (default: 3/4 of the physical memory); a search "
+                   "that reaches it ends in a memory limit, exit 3. 0: no cap.")
 @click.option("--json", "as_json", is_flag=True, help="One JSON object on stdout.")
 @click.option("--plan-out", type=click.Path(dir_okay=False), help="Also write the plan here, one action a line.")
 @click.option("--cff-output", is_flag=True,
@@ -40,13 +44,14 @@ from .planner_opts import cff_option, planner_options
                    "1 goal simplified or syntax error); native planner, satisficing unless --mode optimal.")
 @guarded
 def conformant(files, domain_opt, problem_opt, planner, cff, mode, workers, time_limit, max_expansions, max_belief,
-               as_json, plan_out, cff_output):
+               memory_limit, as_json, plan_out, cff_output):
     """Find a conformant plan: DOMAIN PROBLEM, or -o DOMAIN -f PROBLEM.
 
     Exit codes: 0 plan, 1 unsolvable, 2 bad input, 3 limit reached
     (with --cff-output, Conformant-FF's: see docs/cff-backend.md).
     """
     domain, problem = _files(files, domain_opt, problem_opt)
+    cap_memory(default_gib() if memory_limit is None else memory_limit)
     if cff_output:
         sys.exit(cff_compatible(domain, problem, mode or "satisficing", time_limit))
     limits = Limits(time_s=time_limit, expansions=max_expansions)

@@ -26,6 +26,9 @@ def guarded(fn):
             sys.exit(exits.INTERRUPTED)
         except (click.exceptions.Exit, click.ClickException, SystemExit):
             raise
+        except MemoryError:  # outside a planner's search, which answers it as a limit itself
+            click.echo("error: out of memory (raise --memory-limit, or give the run more memory)", err=True)
+            sys.exit(exits.LIMIT)
         except RecursionError:
             click.echo("error: input nested too deeply to process", err=True)
             sys.exit(exits.BAD_INPUT)
