@@ -6,6 +6,8 @@ from families with conditional effects, negative conditions and disjunctions."""
 
 from __future__ import annotations
 
+import random
+
 import pytest
 
 from conftest import BENCH
@@ -131,6 +133,29 @@ def test_safe_needs_every_combination():
     b0 = ib.states()
     h = HStar(ct.task)
     assert h.belief(b0) == 1 and landmark_bound(h.lmcut, b0) == 30
+
+
+@pytest.mark.parametrize("name", ["dispose/dispose-04-01", "uts/uts_k-04", "safe/safe_safe-10",
+                                  "logistics/logistics_p-p2-3-2"])
+def test_unit_cost_packing_equals_the_general_partitioning(name):
+    """With every action costing the same, the bound counts landmarks disjoint from
+    those taken before; the general cost partitioning must give the same."""
+    _, ct, ib = grounded(*cff_files(BENCH / name))
+    task = ct.task
+    fast, general = LMCut(task), LMCut(task)
+    assert fast.uniform_cost == 1
+    general.uniform_cost = None
+    rng = random.Random(7)
+    b = frozenset(ib.states())
+    seen = 0
+    for _ in range(60):
+        assert landmark_bound(fast, b) == landmark_bound(general, b)
+        seen += landmark_bound(fast, b) > 0
+        moves = [a for a in task.actions if all(a.applicable(s) for s in b)]
+        if not moves:
+            break
+        b = frozenset(rng.choice(moves).apply(s) for s in b)
+    assert seen
 
 
 BFS_INSTANCES = ["bt/bomb_b5-t5", "coins/coins_p-01", "comm/comm_c-01", "safe/safe_safe-5",

@@ -18,16 +18,30 @@ from .lmcut import EPS, LMCut
 
 
 def landmark_bound(lmcut: LMCut, belief, deadline=None) -> float:
-    distinct = {}
+    numbers = set()
+    cuts = lmcut.cut_memo
     for k, s in enumerate(belief):
         if not k & 63:
             check_deadline(deadline)
-        for landmark in lmcut.landmarks(s):
-            distinct[landmark] = None
+        found = cuts.get(s)
+        numbers.update(lmcut.landmarks(s) if found is None else found)
+    order = sorted(numbers, key=lmcut.landmark_key.__getitem__)  # small ones first: the tight ones
+    c = lmcut.uniform_cost
+    if c is not None:  # a landmark takes c when none of its actions is spent yet, else nothing
+        masks = lmcut.landmark_mask
+        spent = taken = 0
+        for k in order:
+            m = masks[k]
+            if not m & spent:
+                spent |= m
+                taken += 1
+        return taken * c
     cost = list(lmcut.action_cost)
     price = cost.__getitem__
+    actions = lmcut.landmark_actions
     total = 0.0
-    for landmark in sorted(distinct, key=len):  # small ones first: they are the tight ones
+    for k in order:
+        landmark = actions[k]
         m = min(map(price, landmark))
         if m > EPS:
             total += m

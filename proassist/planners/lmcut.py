@@ -73,7 +73,15 @@ class LMCut:
         for o, a in enumerate(self.op_action):
             self.ops_of[a].append(o)
         self.memo: dict = {}
-        self.cut_memo: dict = {}  # state -> its cuts, as frozensets of action indices
+        self.cut_memo: dict = {}  # state -> its cuts, as landmark numbers
+        self.landmark_number: dict = {}  # frozenset of action indices -> its number
+        self.landmark_actions: list = []  # number -> frozenset of action indices
+        self.landmark_mask: list = []  # number -> the same as a bit set
+        self.landmark_key: list = []  # number -> sort key: smaller landmarks first, then older
+        costs = {a.cost for a in task.actions}
+        # every action costs the same c > 0: the landmarks' cost partitioning is c per landmark
+        # disjoint from those taken before (belief_landmarks.py)
+        self.uniform_cost = costs.pop() if len(costs) == 1 and min(costs | {1.0}) > EPS else None
 
     def __call__(self, s: int) -> float:
         v = self.memo.get(s)
@@ -82,11 +90,24 @@ class LMCut:
         return v
 
     def landmarks(self, s: int) -> tuple:
-        """The cuts LM-cut found from s: disjunctive action landmarks of the
-        classical task from s (action indices); empty for dead ends."""
+        """The cuts LM-cut found from s, disjunctive action landmarks of the classical
+        task from s, by number (``landmark_actions`` has their actions); empty for dead
+        ends."""
         if s not in self.memo:
             self(s)
         return self.cut_memo.get(s, ())
+
+    def _number(self, actions: frozenset) -> int:
+        k = self.landmark_number.get(actions)
+        if k is None:
+            k = self.landmark_number[actions] = len(self.landmark_actions)
+            self.landmark_actions.append(actions)
+            mask = 0
+            for a in actions:
+                mask |= 1 << a
+            self.landmark_mask.append(mask)
+            self.landmark_key.append(len(actions) << 32 | k)
+        return k
 
     def initial_facts(self, s: int) -> list:
         out = list(iter_bits(s))
@@ -109,7 +130,7 @@ class LMCut:
             total += m
             for a in actions:
                 cost[a] -= m
-            cuts.append(actions)
+            cuts.append(self._number(actions))
             self._lower(dist, pcf, cost, actions)
         self.cut_memo[s] = tuple(cuts)
         return total
@@ -164,9 +185,13 @@ class LMCut:
             for o in watch[f]:
                 if pcf[o] != f:
                     continue
-                top, choice = dist[f], f  # kept on a tie, as the first exploration chose it
+                # on a tie the highest-numbered, as a fresh exploration mostly picks (its
+                # heap pops equal values in increasing number): keeping the old choice
+                # gives the same values but other cuts, whose landmark bound on dispose's
+                # beliefs is lower (dispose-04-01: 957 beliefs expanded against 409)
+                top, choice = dist[f], f
                 for q in op_pre[o]:
-                    if dist[q] > top:
+                    if dist[q] > top or dist[q] == top and q > choice:
                         top, choice = dist[q], q
                 pcf[o] = choice
                 c = top + cost[op_action[o]]

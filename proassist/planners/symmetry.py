@@ -39,6 +39,7 @@ MAX_TIES = 32
 # made (one swap from an image made before) and the least kept, a true canonical form
 # that costs less than the invariants for logistics' pairs of alike packages
 WHOLE_GROUP = 24
+IMAGES = 1 << 21  # images of states kept, over all swaps (about 200 MB at most)
 
 
 def _parts(action_name: str) -> list:
@@ -72,6 +73,24 @@ class Swap:
             x = ((s >> d) ^ s) & m
             s ^= x | (x << d)
         return s
+
+
+class _Images(dict):
+    """A swap's images of states, each computed once: where the whole group is tried,
+    the same states come back belief after belief (dispose-06-01: 4.7 million images
+    in 40 s), and a dictionary hit costs a fraction of the bit shuffling."""
+
+    __slots__ = ("swap", "limit")
+
+    def __init__(self, swap, limit: int):
+        super().__init__()
+        self.swap, self.limit = swap, limit  # at the limit it starts again: memory stays bounded
+
+    def __missing__(self, s: int) -> int:
+        if len(self) >= self.limit:
+            self.clear()
+        image = self[s] = self.swap(s)
+        return image
 
 
 class Symmetries:
@@ -122,6 +141,8 @@ class Symmetries:
                     cmask |= bit
             self._ordered.append((cls, cmask))
         self._tree, self._words = self._whole_group()
+        limit = max(1 << 12, IMAGES // max(1, len(self.swaps)))
+        self._images = [_Images(sw.state, limit).__getitem__ for sw in self.swaps]
 
     def generators(self) -> list:
         """Bit permutations (``Swap.state``) that generate the group: the swaps of
@@ -151,14 +172,17 @@ class Symmetries:
         return self._greedy(belief)
 
     def _least_image(self, belief) -> tuple:
-        images = [tuple(sorted(belief))]
-        best = 0
+        """The image least by (hash, sorted states): a frozenset of ints hashes alike
+        whatever order it was built in, so no image needs sorting but on a tie."""
+        images = [frozenset(belief)]
+        best, least = 0, hash(images[0])
         for parent, k in self._tree:
-            image = tuple(sorted(map(self.swaps[k].state, images[parent])))
+            image = frozenset(map(self._images[k], images[parent]))
             images.append(image)
-            if image < images[best]:
-                best = len(images) - 1
-        return frozenset(images[best]), self._words[best]
+            h = hash(image)
+            if h < least or h == least and image != images[best] and sorted(image) < sorted(images[best]):
+                best, least = len(images) - 1, h
+        return images[best], self._words[best]
 
     def _greedy(self, belief) -> tuple:
         """A small image where the group is large.
@@ -180,7 +204,7 @@ class Symmetries:
                 j = min(range(i, n), key=keys.__getitem__)
                 if keys[j] != keys[i]:
                     k = self._swap_index[(cls[i], cls[j])]
-                    states = list(map(self.swaps[k].state, states))
+                    states = list(map(self._images[k], states))
                     applied.append(k)
                     keys[i], keys[j] = keys[j], keys[i]
             ties.extend(self._swap_index[(cls[i], cls[i + 1])] for i in range(n - 1)
@@ -190,7 +214,7 @@ class Symmetries:
         while improved:
             improved = False
             for k in ties:
-                image = tuple(sorted(map(self.swaps[k].state, key)))
+                image = tuple(sorted(map(self._images[k], key)))
                 if image < key:
                     key = image
                     applied.append(k)
