@@ -81,13 +81,13 @@ def test_never_above_the_exact_distance(name):
     _, ct, ib = grounded(*cff_files(folder))
     task = ct.task
     exact = HStar(task, cap=200_000, budget=10**7)
-    lmcut = LMCut(task)
+    lmcut, keeping = LMCut(task), LMCut(task, keep_ties=True)
     states = sorted(ib.states())[:20]
     for s in states:
         exact(s)
     checked = [t for t in exact.memo if exact.memo[t] < INF][:3000]
     assert checked, "no exact value to compare with"
-    over = [t for t in checked if lmcut(t) > exact.memo[t] + 1e-9]
+    over = [t for t in checked if max(lmcut(t), keeping(t)) > exact.memo[t] + 1e-9]
     assert not over
     # and it is not trivial: somewhere it sees more than h_max
     hmax = HMax(task)
@@ -97,8 +97,8 @@ def test_never_above_the_exact_distance(name):
 class FromScratch(LMCut):
     """Checks each incremental update of h_max against h_max computed anew."""
 
-    def __init__(self, task):
-        super().__init__(task)
+    def __init__(self, task, keep_ties):
+        super().__init__(task, keep_ties)
         self.updates = 0
 
     def _lower(self, dist, pcf, cost, cheaper):
@@ -114,10 +114,11 @@ class FromScratch(LMCut):
         return super()._compute(s)
 
 
+@pytest.mark.parametrize("keep_ties", [False, True])
 @pytest.mark.parametrize("name", ADMISSIBILITY)
-def test_incremental_h_max_equals_h_max_anew(name):
+def test_incremental_h_max_equals_h_max_anew(name, keep_ties):
     _, ct, ib = grounded(*cff_files(BENCH / name))
-    checker = FromScratch(ct.task)
+    checker = FromScratch(ct.task, keep_ties)
     exact = HStar(ct.task, cap=20_000, budget=10**6)
     for s in sorted(ib.states())[:5]:
         exact(s)

@@ -19,7 +19,9 @@ from proassist.ground.task import holds
 from proassist.pddl import parse_domain, parse_problem
 from proassist.pddl.loader import ConformantModel, load_conformant
 from proassist.planners import LIMIT, SOLVED, UNSOLVABLE, Limits, make_planner
+from proassist.planners.belief_landmarks import landmark_bound
 from proassist.planners.hstar import HStar
+from proassist.planners.lmcut import LMCut
 from proassist.planners.reference import ReferencePlanner
 from proassist.validate.conformant import validate_conformant
 
@@ -259,3 +261,17 @@ def test_comm_c08_optimum_by_hand():
     assert r.status == SOLVED and r.cost == 53
     v = validate_conformant(model.domain, model.problem, list(r.plan))
     assert v.valid and v.states == 512
+
+
+@pytest.mark.parametrize("inst", ["uts/uts_l-05", "dispose/dispose-04-01"])
+def test_lmcut_tie_rule_is_the_one_with_the_larger_landmark_bound_at_the_start(inst):
+    """uts_l's landmark bound at B0 is larger when LM-cut keeps its choices on ties,
+    dispose's when it takes the highest-numbered precondition; the planner keeps
+    whichever is larger, computed here by separate LM-cut instances."""
+    _, ct, ib = grounded(*cff_files(BENCH / inst))
+    p = ReferencePlanner(ct.task, Limits(expansions=0))
+    b0 = p.project(ib.states())
+    kept, highest = (landmark_bound(LMCut(ct.task, keep_ties=k), b0) for k in (True, False))
+    assert kept != highest
+    p.solve(b0)
+    assert p.lmcut.keep_ties == (kept > highest) and p.h.lmcut is p.lmcut

@@ -30,7 +30,7 @@ EPS = 1e-9
 
 
 class LMCut:
-    def __init__(self, task: Task):
+    def __init__(self, task: Task, keep_ties: bool = False):
         n = len(task.fluents)
         negated = 0
         for pos, neg in task.goal:
@@ -72,6 +72,7 @@ class LMCut:
         self.ops_of = [[] for _ in self.action_cost]  # action -> its relaxed operators
         for o, a in enumerate(self.op_action):
             self.ops_of[a].append(o)
+        self.keep_ties = keep_ties  # see _lower
         self.memo: dict = {}
         self.cut_memo: dict = {}  # state -> its cuts, as landmark numbers
         self.landmark_number: dict = {}  # frozenset of action indices -> its number
@@ -169,6 +170,7 @@ class LMCut:
         LM-cut). A fact's fall matters to an operator only when the fact was its
         precondition choice; the operator then takes its largest precondition again."""
         op_pre, op_add, op_action, watch = self.op_pre, self.op_add, self.op_action, self.watch
+        keep = self.keep_ties
         heap = []
         for a in cheaper:
             for o in self.ops_of[a]:
@@ -186,12 +188,11 @@ class LMCut:
                 if pcf[o] != f:
                     continue
                 # on a tie the highest-numbered, as a fresh exploration mostly picks (its
-                # heap pops equal values in increasing number): keeping the old choice
-                # gives the same values but other cuts, whose landmark bound on dispose's
-                # beliefs is lower (dispose-04-01: 957 beliefs expanded against 409)
+                # heap pops equal values in increasing number), or with keep_ties the old
+                # choice: the same values, other cuts (reference.py picks one per task)
                 top, choice = dist[f], f
                 for q in op_pre[o]:
-                    if dist[q] > top or dist[q] == top and q > choice:
+                    if dist[q] > top or dist[q] == top and q > choice and not keep:
                         top, choice = dist[q], q
                 pcf[o] = choice
                 c = top + cost[op_action[o]]

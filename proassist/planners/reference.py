@@ -29,6 +29,7 @@ from .belief_landmarks import landmark_bound
 from .belief_pdb import PatternBound
 from .hmax import INF, DeadlineReached, HMax
 from .hstar import HStar
+from .lmcut import LMCut
 from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
 from .symmetry import Symmetries
 
@@ -53,6 +54,7 @@ class ReferencePlanner(ConformantPlanner):
         self.patterns = PatternBound(task, self.mask) if heuristic == "hstar" else None
         self.use_symmetry = symmetry
         self._symmetries = None  # found on the first search: a planner may never be asked
+        self._ties_picked = False  # on the first search too (_pick_ties)
 
     def heuristic(self, b) -> float:
         if self.patterns is None:
@@ -86,6 +88,9 @@ class ReferencePlanner(ConformantPlanner):
             self._symmetries = Symmetries(task)
             if self.patterns is not None:  # before its first call: it prepares then
                 self.patterns.symmetries = self._symmetries.generators()
+        if self.lmcut is not None and not self._ties_picked:
+            self._ties_picked = True
+            self._pick_ties(start)
         h0 = self.heuristic(start)
         if self.patterns is not None and 0 < h0 < INF:
             # any one of the bounds keeps A* optimal (see SMALL_BELIEF)
@@ -152,6 +157,22 @@ class ReferencePlanner(ConformantPlanner):
                     parent[nb] = (b, ai, swaps)
                     heapq.heappush(heap, (ng + hv, hv, -next(tie), ng, nb))
         return PlanResult(UNSOLVABLE, stats={"expanded": expanded}, message="search space exhausted")
+
+    def _pick_ties(self, start) -> None:
+        """LM-cut's choice on ties (lmcut.py) changes no state's value but its cuts,
+        and with them the landmark bound, the better way round depending on the domain
+        (B0: uts_l-08 44 keeping the old choice against 35, dispose-06-01 70 against
+        72): both are tried on the start belief, then on its successors if they tie,
+        and the larger kept."""
+        task, merge, mask, deadline = self.task, self.merge, self.mask, self.h.deadline
+        other = LMCut(task, keep_ties=not self.lmcut.keep_ties)
+        mine, theirs = (landmark_bound(lm, start, deadline) for lm in (self.lmcut, other))
+        if mine == theirs:
+            after = [merge(a.apply(s) & mask for s in start) for a in task.actions
+                     if all(a.applicable(s) for s in start)]
+            mine, theirs = (sum(landmark_bound(lm, b, deadline) for b in after) for lm in (self.lmcut, other))
+        if theirs > mine:
+            self.h.lmcut = self.lmcut = other
 
     def _plan(self, parent: dict, b, sym) -> tuple:
         steps = []
