@@ -29,8 +29,8 @@ from .belief_landmarks import landmark_bound
 from .belief_pdb import PatternBound
 from .hmax import INF, DeadlineReached, HMax
 from .hstar import HStar
-from .lmcut import LMCut
 from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
+from .lmcut import LMCut
 from .symmetry import Symmetries
 
 
@@ -159,11 +159,10 @@ class ReferencePlanner(ConformantPlanner):
         return PlanResult(UNSOLVABLE, stats={"expanded": expanded}, message="search space exhausted")
 
     def _pick_ties(self, start) -> None:
-        """LM-cut's choice on ties (lmcut.py) changes no state's value but its cuts,
-        and with them the landmark bound, the better way round depending on the domain
-        (B0: uts_l-08 44 keeping the old choice against 35, dispose-06-01 70 against
-        72): both are tried on the start belief, then on its successors if they tie,
-        and the larger kept."""
+        """LM-cut's rule on ties (lmcut.py) changes its cuts, and with them the
+        landmark bound, the better way round depending on the domain (B0: uts_l-08 44
+        keeping the old choice against 35, dispose-06-01 70 against 72): both are tried
+        on the start belief, then on its successors if they tie, and the larger kept."""
         task, merge, mask, deadline = self.task, self.merge, self.mask, self.h.deadline
         other = LMCut(task, keep_ties=not self.lmcut.keep_ties)
         mine, theirs = (landmark_bound(lm, start, deadline) for lm in (self.lmcut, other))

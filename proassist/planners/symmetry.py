@@ -14,8 +14,8 @@ the grounder pruned or a constant in a schema cannot make a wrong one pass. Swap
 pass generate the symmetric group of each class of interchangeable objects (uts_k's
 nodes: every node of a complete graph looks alike).
 
-A belief's representative is the least of its images (as a sorted tuple of states)
-where the group is small enough to make them all, a canonical form; beyond, each
+A belief's representative is the least of its images (by hash, then as a sorted tuple
+of states) where the group is small enough to make them all, a canonical form; beyond, each
 class is sorted by an invariant of its objects and alike neighbours are swapped
 greedily, which is not canonical (two symmetric beliefs may end at different
 representatives, which only costs duplicates; the mirrors are left out there: in
