@@ -101,12 +101,14 @@ class FromScratch(LMCut):
         super().__init__(task, keep_ties)
         self.updates = 0
 
-    def _lower(self, dist, pcf, cost, cheaper):
-        super()._lower(dist, pcf, cost, cheaper)
-        fresh, _ = self._hmax(self.initial_facts(self.current), cost)
+    def _lower(self, dist, pcf, chosen, cost, cheaper):
+        super()._lower(dist, pcf, chosen, cost, cheaper)
+        fresh, _, _ = self._hmax(self.initial_facts(self.current), cost)
         assert all(a == b or abs(a - b) <= 1e-9 for a, b in zip(dist, fresh))
         for o, p in enumerate(pcf):  # each choice is a precondition of largest h_max
             assert p < 0 or dist[p] == max(dist[q] for q in self.op_pre[o])
+            assert p < 0 or o in chosen[p]  # and the operators are filed under it
+        assert sum(map(len, chosen)) == sum(p >= 0 for p in pcf)
         self.updates += 1
 
     def _compute(self, s):

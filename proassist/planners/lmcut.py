@@ -69,6 +69,10 @@ class LMCut:
         for o, pre in enumerate(self.op_pre):
             for f in pre:
                 self.watch[f].append(o)
+        self.adders = [[] for _ in range(self.n)]  # fluent -> the operators adding it
+        for o, add in enumerate(self.op_add):
+            for g in add:
+                self.adders[g].append(o)
         self.ops_of = [[] for _ in self.action_cost]  # action -> its relaxed operators
         for o, a in enumerate(self.op_action):
             self.ops_of[a].append(o)
@@ -121,18 +125,18 @@ class LMCut:
         cost = list(self.action_cost)
         total = 0.0
         cuts = []
-        dist, pcf = self._hmax(init, cost)
+        dist, pcf, chosen = self._hmax(init, cost)
         if dist[self.goal_fluent] == INF:
             return INF
         while dist[self.goal_fluent] > EPS:
-            cut = self._cut(init, pcf, cost)
+            cut = self._cut(init, pcf, chosen, cost)
             actions = frozenset(self.op_action[o] for o in cut)
             m = min(cost[a] for a in actions)
             total += m
             for a in actions:
                 cost[a] -= m
             cuts.append(self._number(actions))
-            self._lower(dist, pcf, cost, actions)
+            self._lower(dist, pcf, chosen, cost, actions)
         self.cut_memo[s] = tuple(cuts)
         return total
 
@@ -141,6 +145,7 @@ class LMCut:
         precondition choice (a precondition of maximal h_max)."""
         dist = [INF] * self.n
         pcf = [-1] * len(self.op_pre)
+        chosen = [set() for _ in range(self.n)]  # fluent -> the operators whose choice it is
         missing = [len(p) for p in self.op_pre]
         heap = [(0.0, f) for f in init]
         for f in init:
@@ -156,20 +161,21 @@ class LMCut:
                 missing[o] -= 1
                 if missing[o] == 0:
                     pcf[o] = f  # popped last, so its distance is the largest
+                    chosen[f].add(o)
                     c = d + cost[op_action[o]]
                     for g in op_add[o]:
                         if c < dist[g]:
                             dist[g] = c
                             heapq.heappush(heap, (c, g))
-        return dist, pcf
+        return dist, pcf, chosen
 
-    def _lower(self, dist: list, pcf: list, cost: list, cheaper) -> None:
+    def _lower(self, dist: list, pcf: list, chosen: list, cost: list, cheaper) -> None:
         """h_max and the precondition choices again, in place, after the actions in
         ``cheaper`` became cheaper: costs only fall, so values only fall, and only
         from those actions' operators on (the incremental update of Fast Downward's
         LM-cut). A fact's fall matters to an operator only when the fact was its
         precondition choice; the operator then takes its largest precondition again."""
-        op_pre, op_add, op_action, watch = self.op_pre, self.op_add, self.op_action, self.watch
+        op_pre, op_add, op_action = self.op_pre, self.op_add, self.op_action
         keep = self.keep_ties
         heap = []
         for a in cheaper:
@@ -184,9 +190,7 @@ class LMCut:
             d, f = heapq.heappop(heap)
             if d > dist[f]:
                 continue
-            for o in watch[f]:
-                if pcf[o] != f:
-                    continue
+            for o in tuple(chosen[f]):  # (choices move while this runs)
                 # on a tie the highest-numbered, as a fresh exploration mostly picks (its
                 # heap pops equal values in increasing number), or with keep_ties the old
                 # choice: the same values, other cuts (reference.py picks one per task)
@@ -194,39 +198,36 @@ class LMCut:
                 for q in op_pre[o]:
                     if dist[q] > top or dist[q] == top and q > choice and not keep:
                         top, choice = dist[q], q
-                pcf[o] = choice
+                if choice != f:
+                    pcf[o] = choice
+                    chosen[f].discard(o)
+                    chosen[choice].add(o)
                 c = top + cost[op_action[o]]
                 for g in op_add[o]:
                     if c < dist[g]:
                         dist[g] = c
                         heapq.heappush(heap, (c, g))
 
-    def _cut(self, init: list, pcf: list, cost: list) -> list:
+    def _cut(self, init: list, pcf: list, chosen: list, cost: list) -> list:
         """The operators leaving the part reachable from the initial facts
         without entering the goal zone (facts that reach the goal for free)."""
-        free_into = [[] for _ in range(self.n)]  # add -> operators reaching it at no cost
-        for o, p in enumerate(pcf):
-            if p >= 0 and cost[self.op_action[o]] <= EPS:
-                for g in self.op_add[o]:
-                    free_into[g].append(o)
+        adders, op_action = self.adders, self.op_action
         goal_zone = {self.goal_fluent}
         stack = [self.goal_fluent]
-        while stack:
+        while stack:  # back from the goal through the operators that now cost nothing
             g = stack.pop()
-            for o in free_into[g]:
+            for o in adders[g]:
                 p = pcf[o]
-                if p not in goal_zone:
+                if p >= 0 and p not in goal_zone and cost[op_action[o]] <= EPS:
                     goal_zone.add(p)
                     stack.append(p)
         seen = set(init)
         stack = list(init)
         cut = []
-        op_add, watch = self.op_add, self.watch
+        op_add = self.op_add
         while stack:
             f = stack.pop()
-            for o in watch[f]:
-                if pcf[o] != f:
-                    continue
+            for o in chosen[f]:
                 crosses = False
                 for g in op_add[o]:
                     if g in goal_zone:
