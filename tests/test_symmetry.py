@@ -13,6 +13,7 @@ from helpers import bfs_length, cff_files, grounded, ground_texts
 from proassist.ground.task import iter_bits
 from proassist.pddl.loader import load_conformant
 from proassist.planners import SOLVED, Limits
+from proassist.planners import symmetry
 from proassist.planners.reference import ReferencePlanner
 from proassist.planners.symmetry import Symmetries
 from proassist.validate.conformant import validate_conformant
@@ -177,3 +178,14 @@ def test_uts_k_04_needs_fewer_expansions_with_symmetries():
     r = ReferencePlanner(ct.task, limits).solve(ib.states())
     assert r.status == SOLVED and r.cost == 22
     assert ReferencePlanner(ct.task, limits, symmetry=False).solve(ib.states()).status != SOLVED
+
+
+def test_representatives_do_not_depend_on_the_kept_images(monkeypatch):
+    """Each swap keeps its images of states up to a share of IMAGES, then starts again;
+    with room for one image only, every representative is the same."""
+    _, ct, ib = grounded(*cff_files(BENCH / "uts" / "uts_k-04"))
+    beliefs = reachable_beliefs(ct.task, ib.states(), 60, seed=11)
+    roomy = Symmetries(ct.task)
+    monkeypatch.setattr(symmetry, "IMAGES", 1)
+    cramped = Symmetries(ct.task)
+    assert [cramped.representative(b) for b in beliefs] == [roomy.representative(b) for b in beliefs]

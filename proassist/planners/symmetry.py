@@ -39,7 +39,7 @@ MAX_TIES = 32
 # made (one swap from an image made before) and the least kept, a true canonical form
 # that costs less than the invariants for logistics' pairs of alike packages
 WHOLE_GROUP = 24
-IMAGES = 1 << 21  # images of states kept, over all swaps (about 200 MB at most)
+IMAGES = 1 << 21  # images of states kept, shared out over the swaps (about 200 MB at most)
 
 
 def _parts(action_name: str) -> list:
@@ -141,7 +141,7 @@ class Symmetries:
                     cmask |= bit
             self._ordered.append((cls, cmask))
         self._tree, self._words = self._whole_group()
-        limit = max(1 << 12, IMAGES // max(1, len(self.swaps)))
+        limit = max(1, IMAGES // max(1, len(self.swaps)))
         self._images = [_Images(sw.state, limit).__getitem__ for sw in self.swaps]
 
     def generators(self) -> list:
