@@ -161,6 +161,26 @@ def test_unit_cost_packing_equals_the_general_partitioning(name):
     assert seen
 
 
+def test_uts_cuts_without_the_start_that_needs_a_travel_first():
+    """uts_k-02 (four nodes, all joined): from the world at n1, LM-cut's cut for
+    visiting y is {start(y), travel(., y)}, but start(y) visits y only after a travel
+    into y, so the landmark is the travels into y. With the worlds' {start(x)} the
+    bound at B0 is 4 + 4 = 8, by hand; the optimum is 10 (Conformant-FF's length)."""
+    _, ct, ib = grounded(*cff_files(BENCH / "uts" / "uts_k-02"))
+    task = ct.task
+    lmcut = LMCut(task)
+    names = [a.name for a in task.actions]
+    at_n1 = next(s for s in ib.states() if s >> task.fluents.index("(at n1)") & 1)
+    found = {frozenset(names[a] for a in lmcut.landmark_actions[k]) for k in lmcut.landmarks(at_n1)}
+    travels_into = {y: frozenset(f"(travel {x} {y})" for x in ("n1", "n2", "n3", "n4") if x != y)
+                    for y in ("n2", "n3", "n4")}
+    assert found == {frozenset({"(start n1)"}), *travels_into.values()}
+    assert lmcut(at_n1) == 4  # LM-cut's own value keeps the whole cuts
+    # every world's cuts so when LM-cut keeps its choices on ties (the other rule has
+    # one world cut differently, for 7)
+    assert landmark_bound(LMCut(task, keep_ties=True), frozenset(ib.states())) == 8
+
+
 BFS_INSTANCES = ["bt/bomb_b5-t5", "coins/coins_p-01", "comm/comm_c-01", "safe/safe_safe-5",
                  "uts/uts_k-02", "dispose/dispose-02-01", "emptyroom/emptyroom_d4-g2",
                  "logistics/logistics_p-p2-2-2", "blocksworld/ipc08-blocks-2"]

@@ -73,6 +73,8 @@ class LMCut:
         for o, add in enumerate(self.op_add):
             for g in add:
                 self.adders[g].append(o)
+        self.n_fluents = n
+        self.adder_actions = [frozenset(self.op_action[o] for o in ops) for ops in self.adders]
         self.ops_of = [[] for _ in self.action_cost]  # action -> its relaxed operators
         for o, a in enumerate(self.op_action):
             self.ops_of[a].append(o)
@@ -135,10 +137,36 @@ class LMCut:
             total += m
             for a in actions:
                 cost[a] -= m
-            cuts.append(self._number(actions))
+            cuts.append(self._number(self._sharpen(s, cut, actions)))
             self._lower(dist, pcf, chosen, cost, actions)
         self.cut_memo[s] = tuple(cuts)
         return total
+
+    def _sharpen(self, s: int, cut: list, actions: frozenset) -> frozenset:
+        """The cut as a landmark for the belief's bound, without actions that can fire
+        a cut operator only after an action kept in it: each of their cut operators
+        needs a fluent false in s whose adders are all kept. Every plan fires some cut
+        operator; if it is one of a dropped action, an adder of that fluent ran before,
+        so the plan still holds a kept action (uts: start(y) visits y only once a travel
+        into y made at(y) true, so the cut {start(y), travel(., y)} gives the landmark
+        {travel(., y)}). LM-cut's own value keeps the whole cut."""
+        op_action = self.op_action
+        ops_of = {}
+        for o in cut:
+            ops_of.setdefault(op_action[o], []).append(o)
+        dropped: set = set()
+        for a in sorted(actions):
+            trial = dropped | {a}
+            kept = actions - trial
+            if kept and all(self._needs_kept(s, ops_of[d], kept) for d in trial):
+                dropped = trial
+        return actions - dropped if dropped else actions
+
+    def _needs_kept(self, s: int, ops: list, kept: frozenset) -> bool:
+        """Whether each of these operators needs a fluent false in s that only actions
+        in ``kept`` add."""
+        n, op_pre, adder_actions = self.n_fluents, self.op_pre, self.adder_actions
+        return all(any(f < n and not s >> f & 1 and adder_actions[f] <= kept for f in op_pre[o]) for o in ops)
 
     def _hmax(self, init: list, cost: list):
         """h_max of every fluent under ``cost``, and each reached operator's
