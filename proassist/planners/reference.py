@@ -160,8 +160,8 @@ class ReferencePlanner(ConformantPlanner):
 
     def _pick_ties(self, start) -> None:
         """LM-cut's rule on ties (lmcut.py) changes its cuts, and with them the
-        landmark bound, the better way round depending on the domain (B0: uts_l-08 44
-        keeping the old choice against 35, dispose-06-01 70 against 72): both are tried
+        landmark bound, the better way round depending on the domain (B0: uts_l-08 46
+        keeping the old choice against 37, dispose-06-01 70 against 72): both are tried
         on the start belief, then on its successors if they tie, and the larger kept."""
         task, merge, mask, deadline = self.task, self.merge, self.mask, self.h.deadline
         other = LMCut(task, keep_ties=not self.lmcut.keep_ties)
