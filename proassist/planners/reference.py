@@ -54,7 +54,7 @@ class ReferencePlanner(ConformantPlanner):
         self.patterns = PatternBound(task, self.mask) if heuristic == "hstar" else None
         self.use_symmetry = symmetry
         self._symmetries = None  # found on the first search: a planner may never be asked
-        self._ties_picked = False  # on the first search too (_pick_ties)
+        self._ties_picked = False  # see _pick_ties
 
     def heuristic(self, b) -> float:
         if self.patterns is None:
@@ -88,13 +88,14 @@ class ReferencePlanner(ConformantPlanner):
             self._symmetries = Symmetries(task)
             if self.patterns is not None:  # before its first call: it prepares then
                 self.patterns.symmetries = self._symmetries.generators()
-        if self.lmcut is not None and not self._ties_picked:
-            self._ties_picked = True
-            self._pick_ties(start)
         h0 = self.heuristic(start)
         if self.patterns is not None and 0 < h0 < INF:
             # any one of the bounds keeps A* optimal (see SMALL_BELIEF)
             self.patterns_suffice = self.patterns(start) >= h0 and len(start) > SMALL_BELIEF
+        if self.lmcut is not None and not self._ties_picked and not self.patterns_suffice:
+            self._ties_picked = True  # on the first search that uses the landmark bound
+            if self._pick_ties(start):
+                h0 = self.heuristic(start)  # no smaller: the rule kept gives the larger bound
         if h0 == INF:
             if self.h.belief(start) == INF:
                 why = "goal unreachable from some state"
@@ -158,11 +159,12 @@ class ReferencePlanner(ConformantPlanner):
                     heapq.heappush(heap, (ng + hv, hv, -next(tie), ng, nb))
         return PlanResult(UNSOLVABLE, stats={"expanded": expanded}, message="search space exhausted")
 
-    def _pick_ties(self, start) -> None:
+    def _pick_ties(self, start) -> bool:
         """LM-cut's rule on ties (lmcut.py) changes its cuts, and with them the
         landmark bound, the better way round depending on the domain (B0: uts_l-08 46
         keeping the old choice against 37, dispose-06-01 70 against 72): both are tried
-        on the start belief, then on its successors if they tie, and the larger kept."""
+        on the start belief, then on its successors if they tie, and the larger kept.
+        Whether the rule changed."""
         task, merge, mask, deadline = self.task, self.merge, self.mask, self.h.deadline
         other = LMCut(task, keep_ties=not self.lmcut.keep_ties)
         mine, theirs = (landmark_bound(lm, start, deadline) for lm in (self.lmcut, other))
@@ -172,6 +174,7 @@ class ReferencePlanner(ConformantPlanner):
             mine, theirs = (sum(landmark_bound(lm, b, deadline) for b in after) for lm in (self.lmcut, other))
         if theirs > mine:
             self.h.lmcut = self.lmcut = other
+        return theirs > mine
 
     def _plan(self, parent: dict, b, sym) -> tuple:
         steps = []
