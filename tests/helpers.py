@@ -1,11 +1,13 @@
 """Helpers several test files share: the bench instances in both dialects,
-B0 as sets of atoms, tasks from PDDL text, the CFF reference figures, a breadth-first optimum."""
+B0 as sets of atoms, tasks from PDDL text, the CFF reference figures, a breadth-first optimum,
+beliefs along random walks."""
 
 from __future__ import annotations
 
 import csv
 import functools
 import pathlib
+import random
 
 from proassist.belief.initial import InitialBelief
 from proassist.ground.conformant import ground_conformant
@@ -90,3 +92,18 @@ def bfs_length(task, b0, max_beliefs=200_000):
         assert len(seen) < max_beliefs, "too large for the BFS oracle"
         frontier, depth = nxt, depth + 1
     return None
+
+
+def reachable_beliefs(task, b0, n: int, seed: int) -> list:
+    """Beliefs along random walks from b0 (applicable actions only)."""
+    rng, out = random.Random(seed), []
+    b = frozenset(b0)
+    while len(out) < n:
+        acts = [a for a in task.actions if all(a.applicable(s) for s in b)]
+        if not acts or rng.random() < 0.1:
+            b = frozenset(b0)
+            continue
+        a = rng.choice(acts)
+        b = frozenset(a.apply(s) for s in b)
+        out.append(b)
+    return out

@@ -9,7 +9,7 @@ import random
 import pytest
 
 from conftest import BENCH
-from helpers import bfs_length, cff_files, grounded, ground_texts
+from helpers import bfs_length, cff_files, grounded, ground_texts, reachable_beliefs
 from proassist.ground.task import iter_bits
 from proassist.pddl.loader import load_conformant
 from proassist.planners import SOLVED, Limits
@@ -109,21 +109,6 @@ def test_swap_on_bitsets_is_the_renaming_of_atoms(inst):
     for sw in Symmetries(ct.task).swaps:
         for s in states:
             assert sw.state(s) == renamed_state(ct.task, s, sw.mapping)
-
-
-def reachable_beliefs(task, b0, n: int, seed: int) -> list:
-    """Beliefs along random walks from b0 (applicable actions only)."""
-    rng, out = random.Random(seed), []
-    b = frozenset(b0)
-    while len(out) < n:
-        acts = [a for a in task.actions if all(a.applicable(s) for s in b)]
-        if not acts or rng.random() < 0.1:
-            b = frozenset(b0)
-            continue
-        a = rng.choice(acts)
-        b = frozenset(a.apply(s) for s in b)
-        out.append(b)
-    return out
 
 
 @pytest.mark.parametrize("inst", ["uts/uts_k-02", "uts/uts_k-04", "logistics/logistics_p-p3-3-3",

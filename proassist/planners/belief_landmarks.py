@@ -18,13 +18,15 @@ from .lmcut import EPS, LMCut
 
 
 def landmark_bound(lmcut: LMCut, belief, deadline=None) -> float:
-    numbers = set()
     cuts = lmcut.cut_memo
-    for k, s in enumerate(belief):
-        if not k & 63:
-            check_deadline(deadline)
-        found = cuts.get(s)
-        numbers.update(lmcut.landmarks(s) if found is None else found)
+    found = list(map(cuts.get, belief))  # mostly every state's cuts are known: one C-level pass
+    if None in found:
+        for k, s in enumerate(belief):
+            if not k & 63:
+                check_deadline(deadline)
+            if found[k] is None:
+                found[k] = lmcut.landmarks(s)
+    numbers = set().union(*found)
     order = sorted(numbers, key=lmcut.landmark_key.__getitem__)  # small ones first: the tight ones
     c = lmcut.uniform_cost
     if c is not None:  # a landmark takes c when none of its actions is spent yet, else nothing

@@ -113,4 +113,7 @@ class HStar:
         return self.memo[s0]
 
     def belief(self, belief) -> float:
-        return max_over(self, belief)
+        known = list(map(self.memo.get, belief))  # mostly every state is known: one C-level pass
+        if None in known:
+            return max_over(self, belief)
+        return max(known, default=0.0)

@@ -25,12 +25,14 @@ import time
 
 from ..belief.update import known
 from ..ground.task import holds
+from .belief_keys import BeliefKeys
 from .belief_landmarks import landmark_bound
 from .belief_pdb import PatternBound
 from .hmax import INF, DeadlineReached, HMax
 from .hstar import HStar
 from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
 from .lmcut import LMCut
+from .memo import StateMemo
 from .symmetry import Symmetries
 
 
@@ -39,6 +41,8 @@ from .symmetry import Symmetries
 # states than this, the search goes without them: uts_k-03 (6 states) needs them,
 # logistics_p-p3-3-3 (27) and comm_c-08 (512) are faster without
 SMALL_BELIEF = 16
+# successors of states kept, shared out over the actions (a few hundred MB at most)
+SUCCESSORS = 1 << 22
 
 
 class ReferencePlanner(ConformantPlanner):
@@ -55,6 +59,7 @@ class ReferencePlanner(ConformantPlanner):
         self.use_symmetry = symmetry
         self._symmetries = None  # found on the first search: a planner may never be asked
         self._ties_picked = False  # see _pick_ties
+        self._successors = None  # each action's StateMemo of projected successors
 
     def heuristic(self, b) -> float:
         if self.patterns is None:
@@ -103,21 +108,29 @@ class ReferencePlanner(ConformantPlanner):
                 why = "a projection of the task has no conformant plan"
             return PlanResult(UNSOLVABLE, stats={"expanded": 0}, message=why)
         sym = self._symmetries or None  # no swap at all: the plain search, at no cost
-        g = {start: 0.0}
-        hval = {start: h0}  # also of the dead-end beliefs, which are never stored in g
-        parent = {start: None}
+        if self._successors is None:
+            limit = max(1, SUCCESSORS // max(1, len(task.actions)))
+            self._successors = [StateMemo(lambda s, a=a: a.apply(s) & mask, limit).__getitem__
+                                for a in task.actions]
+        successors = self._successors
+        keys = BeliefKeys()  # g, hval, parent and the heap hold beliefs by key
+        k0 = keys.key(start)
+        g = {k0: 0.0}
+        hval = {k0: h0}  # also of the dead-end beliefs, which are never stored in g
+        parent = {k0: None}
         # ties on f go to the smaller h, then to the newest belief: on a plateau of equal f
         # the search goes on from where it just was, instead of breadth-first over the
         # plateau (comm_c-08: 53 beliefs expanded; oldest-first had not finished after 17,000)
         tie = itertools.count()
-        heap = [(h0, h0, -next(tie), 0.0, start)]
+        heap = [(h0, h0, -next(tie), 0.0, k0)]
         expanded = 0
         while heap:
-            f, _, _, gb, b = heapq.heappop(heap)
-            if gb > g[b]:
+            f, _, _, gb, kb = heapq.heappop(heap)
+            if gb > g[kb]:
                 continue  # stale entry: b was reached more cheaply since
+            b = keys.belief(kb)
             if all(holds(goal, s) for s in b):
-                return PlanResult(SOLVED, self._plan(parent, b, sym), gb, {"expanded": expanded})
+                return PlanResult(SOLVED, self._plan(parent, kb, sym), gb, {"expanded": expanded})
             expanded += 1
             self.expanded = expanded
             if lim.expansions is not None and expanded > lim.expansions:
@@ -136,7 +149,7 @@ class ReferencePlanner(ConformantPlanner):
                         continue
                 elif not all(a.applicable(s) for s in b):
                     continue
-                nb = merge(a.apply(s) & mask for s in b)  # stay projected (interface.py)
+                nb = merge(map(successors[ai], b))  # projected (interface.py)
                 if nb == b:
                     continue  # a self-loop (uts: a travel from where no world is)
                 swaps = ()
@@ -146,17 +159,18 @@ class ReferencePlanner(ConformantPlanner):
                         rep = images[nb] = sym.representative(nb)
                     nb, swaps = rep
                 ng = gb + a.cost
-                if ng < g.get(nb, INF):
+                knb = keys.key(nb)
+                if ng < g.get(knb, INF):
                     if deadline is not None and time.perf_counter() > deadline:
                         return PlanResult(LIMIT, stats={"expanded": expanded}, message="time limit")
-                    hv = hval.get(nb)
+                    hv = hval.get(knb)
                     if hv is None:
-                        hv = hval[nb] = self.heuristic(nb)
+                        hv = hval[knb] = self.heuristic(nb)
                     if hv == INF:
                         continue
-                    g[nb] = ng
-                    parent[nb] = (b, ai, swaps)
-                    heapq.heappush(heap, (ng + hv, hv, -next(tie), ng, nb))
+                    g[knb] = ng
+                    parent[knb] = (kb, ai, swaps)
+                    heapq.heappush(heap, (ng + hv, hv, -next(tie), ng, knb))
         return PlanResult(UNSOLVABLE, stats={"expanded": expanded}, message="search space exhausted")
 
     def _pick_ties(self, start) -> bool:

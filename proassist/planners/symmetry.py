@@ -30,6 +30,7 @@ from collections import Counter
 
 from ..ground.task import iter_bits
 from .colour_refinement import candidate_involutions
+from .memo import StateMemo
 
 # a greedy pass costs an image of the belief per pair of alike neighbours; in
 # safe-100 all 99 untried combinations stay alike and the passes found nothing while
@@ -39,7 +40,10 @@ MAX_TIES = 32
 # made (one swap from an image made before) and the least kept, a true canonical form
 # that costs less than the invariants for logistics' pairs of alike packages
 WHOLE_GROUP = 24
-IMAGES = 1 << 21  # images of states kept, shared out over the swaps (about 200 MB at most)
+# images of states kept, shared out over the swaps (about 200 MB at most): where the whole
+# group is tried, the same states come back belief after belief (dispose-06-01: 4.7
+# million images in 40 s)
+IMAGES = 1 << 21
 
 
 def _parts(action_name: str) -> list:
@@ -73,24 +77,6 @@ class Swap:
             x = ((s >> d) ^ s) & m
             s ^= x | (x << d)
         return s
-
-
-class _Images(dict):
-    """A swap's images of states, each computed once: where the whole group is tried,
-    the same states come back belief after belief (dispose-06-01: 4.7 million images
-    in 40 s), and a dictionary hit costs a fraction of the bit shuffling."""
-
-    __slots__ = ("swap", "limit")
-
-    def __init__(self, swap, limit: int):
-        super().__init__()
-        self.swap, self.limit = swap, limit  # at the limit it starts again: memory stays bounded
-
-    def __missing__(self, s: int) -> int:
-        if len(self) >= self.limit:
-            self.clear()
-        image = self[s] = self.swap(s)
-        return image
 
 
 class Symmetries:
@@ -142,7 +128,7 @@ class Symmetries:
             self._ordered.append((cls, cmask))
         self._tree, self._words = self._whole_group()
         limit = max(1, IMAGES // max(1, len(self.swaps)))
-        self._images = [_Images(sw.state, limit).__getitem__ for sw in self.swaps]
+        self._images = [StateMemo(sw.state, limit).__getitem__ for sw in self.swaps]
 
     def generators(self) -> list:
         """Bit permutations (``Swap.state``) that generate the group: the swaps of

@@ -1,0 +1,53 @@
+"""The reference planner's compact storage: beliefs as packed state numbers
+(planners/belief_keys.py) and bounded memos of functions of states (planners/memo.py)."""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+
+from conftest import BENCH
+from helpers import bfs_length, cff_files, grounded, reachable_beliefs
+from proassist.planners import SOLVED, Limits
+from proassist.planners import reference
+from proassist.planners.belief_keys import BeliefKeys
+from proassist.planners.memo import StateMemo
+from proassist.planners.reference import ReferencePlanner
+
+
+@pytest.mark.parametrize("inst", ["blocksworld/ipc08-blocks-3", "uts/uts_k-04", "dispose/dispose-03-01"])
+def test_keys_are_equal_exactly_for_equal_beliefs_and_give_the_belief_back(inst):
+    _, ct, ib = grounded(*cff_files(BENCH / inst))
+    beliefs = reachable_beliefs(ct.task, ib.states(), 150, seed=2)
+    keys = BeliefKeys()
+    keyed = [keys.key(b) for b in beliefs]
+    assert [keys.belief(k) for k in keyed] == beliefs
+    for (b1, k1), (b2, k2) in itertools.combinations(zip(beliefs, keyed), 2):
+        assert (k1 == k2) == (b1 == b2)
+    assert len(set(keyed)) == len(set(beliefs)) < len(beliefs)  # the walks do meet beliefs again
+    assert len(keys.states) == len(set().union(*beliefs))  # each state numbered once
+
+
+def test_state_memo_is_the_function_and_starts_again_at_its_limit():
+    calls = []
+
+    def square(s):
+        calls.append(s)
+        return s * s
+
+    memo = StateMemo(square, limit=3)
+    assert [memo[s] for s in (2, 3, 2, 4, 3)] == [4, 9, 4, 16, 9]
+    assert calls == [2, 3, 4]  # each computed once while kept
+    assert memo[5] == 25 and len(memo) == 1  # the fourth state: it started again
+    assert [memo[s] for s in (2, 5)] == [4, 25] and calls == [2, 3, 4, 5, 2]
+
+
+@pytest.mark.parametrize("inst", ["blocksworld/ipc08-blocks-2", "uts/uts_k-02", "dispose/dispose-02-01"])
+def test_optimum_does_not_depend_on_the_kept_successors(inst, monkeypatch):
+    """Each action keeps its states' successors up to a share of SUCCESSORS; with room
+    for one only, the planner still finds the breadth-first optimum."""
+    monkeypatch.setattr(reference, "SUCCESSORS", 1)
+    _, ct, ib = grounded(*cff_files(BENCH / inst))
+    r = ReferencePlanner(ct.task, Limits(time_s=30)).solve(ib.states())
+    assert r.status == SOLVED and r.cost == bfs_length(ct.task, ib.states())
