@@ -141,10 +141,10 @@ def test_a_real_process_exits_2_without_traceback(write):
 def test_memory_limit_is_a_limit_exit_3():
     """A search that outgrows --memory-limit answers "memory limit" with exit 3 instead
     of being killed (a real process: the cap is the process's own). ipc08-blocks-4's
-    beliefs hold 231 states each; 0.2 GiB is reached in about 4 s."""
+    search outgrows 0.1 GiB after about 4,500 expansions (16 s, 2026-12-17)."""
     d = BENCH / "blocksworld" / "ipc08-blocks-4"
     p = subprocess.run([sys.executable, "-m", "proassist", "conformant", str(d / "domain.pddl"),
-                        str(d / "problem.pddl"), "--planner", "reference", "--json", "--memory-limit", "0.2",
+                        str(d / "problem.pddl"), "--planner", "reference", "--json", "--memory-limit", "0.1",
                         "--time-limit", "120"], capture_output=True, text=True, timeout=200)
     assert p.returncode == 3, p.stderr
     rec = json.loads(p.stdout)

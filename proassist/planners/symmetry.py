@@ -125,7 +125,10 @@ class Symmetries:
             for bit, pairs in self._views.items():
                 if any(o in cls for o, _ in pairs):
                     cmask |= bit
-            self._ordered.append((cls, cmask))
+            # what each state says of the class's objects, kept per state: a belief's
+            # states come back in belief after belief
+            views = StateMemo(lambda s, cmask=cmask: self._state_views(s, cmask), IMAGES // len(ordered))
+            self._ordered.append((cls, views))
         self._tree, self._words = self._whole_group()
         limit = max(1, IMAGES // max(1, len(self.swaps)))
         self._images = [StateMemo(sw.state, limit).__getitem__ for sw in self.swaps]
@@ -182,8 +185,8 @@ class Symmetries:
         states = list(belief)
         applied: list = []
         ties = []
-        for cls, cmask in self._ordered:
-            sig = self._signatures(states, cmask)
+        for cls, views in self._ordered:
+            sig = self._signatures(states, views)
             keys = [sig.get(o, ()) for o in cls]  # follow the objects as they are swapped
             n = len(cls)
             for i in range(n - 1):
@@ -232,20 +235,26 @@ class Symmetries:
                     words.append(words[e] + [k])
         return tree, words
 
-    def _signatures(self, states: list, cmask: int) -> dict:
+    def _state_views(self, s: int, cmask: int) -> tuple:
+        """(object, its sorted keys) for each object of the class something holds of in s."""
+        by_object: dict = {}
+        m = s & cmask
+        while m:
+            low = m & -m
+            m ^= low
+            for o, key in self._views[low]:
+                by_object.setdefault(o, []).append(key)
+        return tuple((o, tuple(sorted(keys))) for o, keys in by_object.items())
+
+    @staticmethod
+    def _signatures(states: list, views) -> dict:
         """Each object's invariant: the sorted views of it in the states where
         something holds of it (objects with nothing anywhere are left out)."""
         per_object: dict = {}
-        views = self._views
-        for w, s in enumerate(states):
-            m = s & cmask
-            while m:
-                low = m & -m
-                m ^= low
-                for o, key in views[low]:
-                    per_object.setdefault(o, {}).setdefault(w, []).append(key)
-        return {o: tuple(sorted(tuple(sorted(ks)) for ks in by_state.values()))
-                for o, by_state in per_object.items()}
+        for s in states:
+            for o, keys in views[s]:
+                per_object.setdefault(o, []).append(keys)
+        return {o: tuple(sorted(keys)) for o, keys in per_object.items()}
 
     def unfold(self, steps: list) -> tuple:
         """Map a plan found over representatives back to the real beliefs.
