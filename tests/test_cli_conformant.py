@@ -156,6 +156,22 @@ def test_memory_error_outside_a_search_exit_3(monkeypatch):
         raise MemoryError
 
     monkeypatch.setattr("proassist.cli.conformant_cmd.run_conformant", exhausted)
-    monkeypatch.setattr("proassist.cli.conformant_cmd.cap_memory", lambda gib: None)  # not pytest's own
+    monkeypatch.setattr("proassist.cli.conformant_cmd.cap_memory", lambda gib: True)  # not pytest's own
     r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl")
     assert r.exit_code == 3 and "out of memory" in r.stderr and "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("cap, stored", [([], None), (["--memory-limit", "2"], None), (["--memory-limit", "0"], 2_000_000)])
+def test_stored_beliefs_are_limited_only_without_a_memory_cap(monkeypatch, cap, stored):
+    """Under a memory cap the cap alone stops a search (ipc08-blocks-4 stopped at the
+    proxy of 2·10^6 stored beliefs with 2 GB in use); without one the proxy stays."""
+    seen = {}
+
+    def record(domain, problem, planner, limits, *args, **kwargs):
+        seen["limits"] = limits
+        raise MemoryError  # the end of the run does not matter here
+
+    monkeypatch.setattr("proassist.cli.conformant_cmd.run_conformant", record)
+    monkeypatch.setattr("proassist.cli.conformant_cmd.cap_memory", lambda gib: gib is not None and gib > 0)
+    run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", *cap)
+    assert seen["limits"].max_beliefs == stored

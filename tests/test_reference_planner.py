@@ -111,7 +111,7 @@ class TestByHand:
         r = ReferencePlanner(task, Limits(expansions=0)).solve(b0)
         assert r.status == LIMIT and r.message == "expansion limit"
         r = ReferencePlanner(task, Limits(max_beliefs=0)).solve(b0)
-        assert r.status == LIMIT and r.message == "memory limit"
+        assert r.status == LIMIT and r.message == "belief limit (0 stored)"
 
     def test_results_are_cached_by_projected_belief(self):
         d, p, task, b0 = task_of(BOMBS, BOMBS_P)

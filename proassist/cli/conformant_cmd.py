@@ -51,10 +51,11 @@ def conformant(files, domain_opt, problem_opt, planner, cff, mode, workers, time
     (with --cff-output, Conformant-FF's: see docs/cff-backend.md).
     """
     domain, problem = _files(files, domain_opt, problem_opt)
-    cap_memory(default_gib() if memory_limit is None else memory_limit)
+    capped = cap_memory(default_gib() if memory_limit is None else memory_limit)
     if cff_output:
         sys.exit(cff_compatible(domain, problem, mode or "satisficing", time_limit))
-    limits = Limits(time_s=time_limit, expansions=max_expansions)
+    # under a real cap, stored beliefs need no proxy limit (a compact one holds 4 bytes a state)
+    limits = Limits(time_s=time_limit, expansions=max_expansions, **({"max_beliefs": None} if capped else {}))
     options = planner_options(planner, cff, mode=mode or "optimal", workers=workers)
     rec = run_conformant(domain, problem, planner, limits, max_belief, **options)
     if plan_out and rec["status"] == SOLVED:

@@ -21,15 +21,17 @@ def default_gib() -> float | None:
         return None
 
 
-def cap_memory(gib: float | None) -> None:
+def cap_memory(gib: float | None) -> bool:
     """Limit this process's address space (and its children's: the native workers
     inherit it) to ``gib`` GiB; allocations beyond it raise MemoryError, which the
-    planners answer as a memory limit. A hard limit lower than asked is kept."""
+    planners answer as a memory limit. A hard limit lower than asked is kept.
+    Whether a cap is in force."""
     if resource is None or gib is None or gib <= 0:
-        return
+        return False
     want = int(gib * 2**30)
     soft, hard = resource.getrlimit(resource.RLIMIT_AS)
     if hard != resource.RLIM_INFINITY:
         want = min(want, hard)
     if soft == resource.RLIM_INFINITY or want < soft:
         resource.setrlimit(resource.RLIMIT_AS, (want, hard))
+    return True

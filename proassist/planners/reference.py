@@ -138,7 +138,8 @@ class ReferencePlanner(ConformantPlanner):
             if deadline is not None and time.perf_counter() > deadline:
                 return PlanResult(LIMIT, stats={"expanded": expanded}, message="time limit")
             if lim.max_beliefs is not None and len(g) > lim.max_beliefs:
-                return PlanResult(LIMIT, stats={"expanded": expanded}, message="memory limit")
+                return PlanResult(LIMIT, stats={"expanded": expanded},
+                                  message=f"belief limit ({lim.max_beliefs:,} stored)")
             known_true, known_false = known(b, len(task.fluents))
             images = {}  # successors several actions lead to get one representative
             for ai, a in enumerate(task.actions):
