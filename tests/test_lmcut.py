@@ -13,6 +13,7 @@ import pytest
 from conftest import BENCH
 from helpers import bfs_length, cff_files, ground_texts, grounded
 from proassist.planners.hmax import INF, HMax
+from proassist.planners import hstar
 from proassist.planners.hstar import HStar
 from proassist.planners.belief_landmarks import landmark_bound
 from proassist.planners.lmcut import LMCut
@@ -204,12 +205,15 @@ def test_landmark_bound_never_exceeds_the_breadth_first_optimum(name):
         layer = sorted(set(nxt), key=sorted)[:6]
 
 
-def test_h_star_falls_back_once_its_budget_is_spent():
+def test_h_star_falls_back_once_its_budget_is_spent(monkeypatch):
     # bomb_b10-t10: each state's space overflows the cap; with no budget left
     # HStar answers max(h_max, LM-cut) at once, which is exact here (one dunk per armed bomb)
     _, ct, ib = grounded(*cff_files(BENCH / "bt" / "bomb_b10-t10"))
     b0 = ib.states()
     spent = HStar(ct.task, budget=0)
     assert spent.belief(b0) == 10 and not spent.memo  # nothing explored, nothing claimed exact
-    exploring = HStar(ct.task, cap=50, budget=10**6)
-    assert exploring.belief(b0) == 10 and 0 < exploring.budget < 10**6
+    exploring = HStar(ct.task, cap=50, budget=10**6)  # given up after MAX_OVERFLOWS overflows
+    assert exploring.belief(b0) == 10 and exploring.overflows == hstar.MAX_OVERFLOWS and exploring.budget == 0
+    monkeypatch.setattr(hstar, "MAX_OVERFLOWS", 10**6)
+    exploring = HStar(ct.task, cap=50, budget=10**6)  # each overflow spends only its own work
+    assert exploring.belief(b0) == 10 and exploring.overflows > 2 and 0 < exploring.budget < 10**6

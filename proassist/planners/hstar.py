@@ -6,9 +6,9 @@ states. It is computed by exploring every state reachable from s (up to ``cap``)
 and running Dijkstra backwards from the goal states over that closed set; every
 explored state's value is kept. Where the space from s exceeds ``cap`` states, or
 once the explorations together have spent ``budget`` units of work (a unit per
-applicability check, four per successor built; 6·10^7 is 10-30 s here), the larger of
-h_max and LM-cut stands in (both admissible; neither dominates the other here,
-see lmcut.py). The budget keeps the cost of h* bounded on tasks whose every
+applicability check, four per successor built; 6·10^7 is 10-30 s here), or once
+MAX_OVERFLOWS explorations have overflowed, the larger of h_max and LM-cut stands in
+(both admissible; neither dominates the other here, see lmcut.py). The budget keeps the cost of h* bounded on tasks whose every
 state overflows the cap (bomb, uts, grid), where exploring from each state in
 turn used to eat the whole time limit before A* expanded anything.
 """
@@ -21,8 +21,13 @@ from ..ground.task import Task, holds
 from .hmax import INF, HMax, check_deadline, max_over
 from .lmcut import LMCut
 
-DEFAULT_CAP = 200_000
+DEFAULT_CAP = 50_000
 DEFAULT_BUDGET = 60_000_000
+# explorations that overflow before h* is given up: the worlds of a belief tend to have
+# alike spaces, and each overflow is work for nothing (logistics_p-p4-3-3: two of
+# 200,000 states, 10 s of exploring before the first expansion; 2.7 s with this and a cap of 50,000,
+# which changed no other solved instance's search but logistics_p-p2-3-3's, 2026-12-17)
+MAX_OVERFLOWS = 2
 
 
 def costs_to_go(seeds: list, preds: dict) -> dict:
@@ -53,6 +58,7 @@ class HStar:
         self.hmax = HMax(task)
         self.lmcut = LMCut(task)
         self.too_large: set = set()
+        self.overflows = 0
         # one-term preconditions tested inline: the exploration's inner loop
         self._tests = [(*a.pre[0], None, a) if len(a.pre) == 1 else (0, 0, a.pre, a) for a in task.actions]
 
@@ -97,7 +103,8 @@ class HStar:
                         preds[t].append((s, a.cost))
                 if len(preds) > self.cap or work > self.budget:
                     self.too_large.update(preds)  # its neighbours would be as large: skip them too
-                    self.budget -= work
+                    self.overflows += 1
+                    self.budget = 0 if self.overflows >= MAX_OVERFLOWS else self.budget - work
                     return self.fallback(s0)
             frontier = nxt
         self.budget -= work

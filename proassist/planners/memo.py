@@ -5,8 +5,8 @@ from __future__ import annotations
 
 class StateMemo(dict):
     """``memo[s]`` is ``fn(s)``, computed once while it is kept. The searches meet
-    the same states belief after belief (ipc08-blocks-4: 367 distinct states in 8
-    million action applications), and a dictionary hit costs a fraction of the bit
+    the same states belief after belief (ipc08-blocks-4: a few hundred distinct
+    states in 8 million action applications), and a dictionary hit costs a fraction of the bit
     operations. At ``limit`` entries it starts again, so memory stays bounded."""
 
     __slots__ = ("fn", "limit")

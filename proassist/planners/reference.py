@@ -15,6 +15,8 @@ SMALL_BELIEF states, the other two are not computed in that search.
 Where objects are symmetric (symmetry.py: swaps of two objects, and mirrors, that
 map the task onto itself), each new belief is replaced by a representative of its class,
 and the plan found over representatives is mapped back to real actions.
+The search's tables hold each belief as a compact key (belief_keys.py), and each
+action's successors of states are kept (memo.py): beliefs share most of their states.
 """
 
 from __future__ import annotations
