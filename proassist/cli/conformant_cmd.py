@@ -36,7 +36,8 @@ from .planner_opts import cff_option, planner_options
                    "exact check only.")
 @click.option("--memory-limit", type=float, default=None, metavar="GIB",
               help="Cap the process's memory at GIB GiB (default: 3/4 of the physical memory); a search "
-                   "that reaches it ends in a memory limit, exit 3. 0: no cap.")
+                   "that reaches it ends in a memory limit, exit 3. 0: no cap (the reference planner "
+                   "then stops at 2·10^6 stored beliefs instead).")
 @click.option("--json", "as_json", is_flag=True, help="One JSON object on stdout.")
 @click.option("--plan-out", type=click.Path(dir_okay=False), help="Also write the plan here, one action a line.")
 @click.option("--cff-output", is_flag=True,

@@ -40,9 +40,9 @@ MAX_TIES = 32
 # made (one swap from an image made before) and the least kept, a true canonical form
 # that costs less than the invariants for logistics' pairs of alike packages
 WHOLE_GROUP = 24
-# images of states kept, shared out over the swaps (about 200 MB at most): where the whole
-# group is tried, the same states come back belief after belief (dispose-06-01: 4.7
-# million images in 40 s)
+# images of states kept, shared out over the swaps (about 200 MB at most), and as many
+# states' views shared out over the classes: where the whole group is tried, the same
+# states come back belief after belief (dispose-06-01: 4.7 million images in 40 s)
 IMAGES = 1 << 21
 
 
