@@ -56,7 +56,8 @@ def conformant(files, domain_opt, problem_opt, planner, cff, mode, workers, time
     if cff_output:
         sys.exit(cff_compatible(domain, problem, mode or "satisficing", time_limit))
     # under a real cap, stored beliefs need no proxy limit (a compact one holds 4 bytes a state)
-    limits = Limits(time_s=time_limit, expansions=max_expansions, **({"max_beliefs": None} if capped else {}))
+    limits = Limits(time_s=time_limit, expansions=max_expansions,
+                    max_beliefs=None if capped else Limits.max_beliefs)
     options = planner_options(planner, cff, mode=mode or "optimal", workers=workers)
     rec = run_conformant(domain, problem, planner, limits, max_belief, **options)
     if plan_out and rec["status"] == SOLVED:

@@ -29,7 +29,11 @@ def check_deadline(deadline) -> None:
 
 
 def max_over(h, belief) -> float:
-    """max over the belief's states of h(s), checking ``h.deadline`` as it goes."""
+    """max over the belief's states of h(s), checking ``h.deadline`` as it goes; one
+    C-level pass where every state's value is in ``h.memo`` already (mostly so)."""
+    known = list(map(h.memo.get, belief))
+    if None not in known:
+        return max(known, default=0.0)
     best = 0.0
     for k, s in enumerate(belief):
         if not k & 63:

@@ -8,9 +8,10 @@ explored state's value is kept. Where the space from s exceeds ``cap`` states, o
 once the explorations together have spent ``budget`` units of work (a unit per
 applicability check, four per successor built; 6·10^7 is 10-30 s here), or once
 MAX_OVERFLOWS explorations have overflowed, the larger of h_max and LM-cut stands in
-(both admissible; neither dominates the other here, see lmcut.py). The budget keeps the cost of h* bounded on tasks whose every
-state overflows the cap (bomb, uts, grid), where exploring from each state in
-turn used to eat the whole time limit before A* expanded anything.
+(both admissible; neither dominates the other here, see lmcut.py). The budget keeps
+the cost of h* bounded on tasks whose every state overflows the cap (bomb, uts,
+grid), where exploring from each state in turn used to eat the whole time limit
+before A* expanded anything.
 """
 
 from __future__ import annotations
@@ -25,8 +26,9 @@ DEFAULT_CAP = 50_000
 DEFAULT_BUDGET = 60_000_000
 # explorations that overflow before h* is given up: the worlds of a belief tend to have
 # alike spaces, and each overflow is work for nothing (logistics_p-p4-3-3: two of
-# 200,000 states, 10 s of exploring before the first expansion; 2.7 s with this and a cap of 50,000,
-# which changed no other solved instance's search but logistics_p-p2-3-3's, 2026-12-17)
+# 200,000 states, 10 s of exploring before the first expansion; 2.7 s with this and a
+# cap of 50,000, which changed no other solved search on the bench but
+# logistics_p-p2-3-3's, 2026-12-17)
 MAX_OVERFLOWS = 2
 
 
@@ -120,7 +122,4 @@ class HStar:
         return self.memo[s0]
 
     def belief(self, belief) -> float:
-        known = list(map(self.memo.get, belief))  # mostly every state is known: one C-level pass
-        if None in known:
-            return max_over(self, belief)
-        return max(known, default=0.0)
+        return max_over(self, belief)

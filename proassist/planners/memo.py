@@ -6,8 +6,9 @@ from __future__ import annotations
 class StateMemo(dict):
     """``memo[s]`` is ``fn(s)``, computed once while it is kept. The searches meet
     the same states belief after belief (ipc08-blocks-4: a few hundred distinct
-    states in 8 million action applications), and a dictionary hit costs a fraction of the bit
-    operations. At ``limit`` entries it starts again, so memory stays bounded."""
+    states in 8 million action applications), and a dictionary hit costs a fraction
+    of the bit operations. At ``limit`` entries it starts again, so memory stays
+    bounded."""
 
     __slots__ = ("fn", "limit")
 

@@ -61,7 +61,9 @@ class ReferencePlanner(ConformantPlanner):
         self.use_symmetry = symmetry
         self._symmetries = None  # found on the first search: a planner may never be asked
         self._ties_picked = False  # see _pick_ties
-        self._successors = None  # each action's StateMemo of projected successors
+        limit = max(1, SUCCESSORS // max(1, len(task.actions)))  # each action's projected successors
+        self._successors = [StateMemo(lambda s, a=a, m=self.mask: a.apply(s) & m, limit).__getitem__
+                            for a in task.actions]
 
     def heuristic(self, b) -> float:
         if self.patterns is None:
@@ -89,7 +91,7 @@ class ReferencePlanner(ConformantPlanner):
 
     def _search(self, start: frozenset, deadline) -> PlanResult:
         task, lim = self.task, self.limits
-        goal, mask, merge = task.goal, self.mask, self.merge
+        goal, merge = task.goal, self.merge
         self.patterns_suffice = False
         if self.use_symmetry and self._symmetries is None:
             self._symmetries = Symmetries(task)
@@ -110,10 +112,6 @@ class ReferencePlanner(ConformantPlanner):
                 why = "a projection of the task has no conformant plan"
             return PlanResult(UNSOLVABLE, stats={"expanded": 0}, message=why)
         sym = self._symmetries or None  # no swap at all: the plain search, at no cost
-        if self._successors is None:
-            limit = max(1, SUCCESSORS // max(1, len(task.actions)))
-            self._successors = [StateMemo(lambda s, a=a: a.apply(s) & mask, limit).__getitem__
-                                for a in task.actions]
         successors = self._successors
         keys = BeliefKeys()  # g, hval, parent and the heap hold beliefs by key
         k0 = keys.key(start)
@@ -143,7 +141,7 @@ class ReferencePlanner(ConformantPlanner):
                 return PlanResult(LIMIT, stats={"expanded": expanded},
                                   message=f"belief limit ({lim.max_beliefs:,} stored)")
             known_true, known_false = known(b, len(task.fluents))
-            images = {}  # successors several actions lead to get one representative
+            images = {}  # successors several actions lead to get one representative and key
             for ai, a in enumerate(task.actions):
                 pre = a.pre
                 if len(pre) == 1:  # one conjunction: it holds in every state iff on what is known
@@ -155,14 +153,12 @@ class ReferencePlanner(ConformantPlanner):
                 nb = merge(map(successors[ai], b))  # projected (interface.py)
                 if nb == b:
                     continue  # a self-loop (uts: a travel from where no world is)
-                swaps = ()
-                if sym is not None:  # one belief per class of symmetric ones (symmetry.py)
-                    rep = images.get(nb)
-                    if rep is None:
-                        rep = images[nb] = sym.representative(nb)
-                    nb, swaps = rep
+                rep = images.get(nb)
+                if rep is None:  # one belief per class of symmetric ones (symmetry.py)
+                    rb, swaps = sym.representative(nb) if sym is not None else (nb, ())
+                    rep = images[nb] = (rb, swaps, keys.key(rb))
+                nb, swaps, knb = rep
                 ng = gb + a.cost
-                knb = keys.key(nb)
                 if ng < g.get(knb, INF):
                     if deadline is not None and time.perf_counter() > deadline:
                         return PlanResult(LIMIT, stats={"expanded": expanded}, message="time limit")
@@ -182,11 +178,11 @@ class ReferencePlanner(ConformantPlanner):
         keeping the old choice against 37, dispose-06-01 70 against 72): both are tried
         on the start belief, then on its successors if they tie, and the larger kept.
         Whether the rule changed."""
-        task, merge, mask, deadline = self.task, self.merge, self.mask, self.h.deadline
+        task, merge, deadline = self.task, self.merge, self.h.deadline
         other = LMCut(task, keep_ties=not self.lmcut.keep_ties)
         mine, theirs = (landmark_bound(lm, start, deadline) for lm in (self.lmcut, other))
         if mine == theirs:
-            after = [merge(a.apply(s) & mask for s in start) for a in task.actions
+            after = [merge(map(self._successors[ai], start)) for ai, a in enumerate(task.actions)
                      if all(a.applicable(s) for s in start)]
             mine, theirs = (sum(landmark_bound(lm, b, deadline) for b in after) for lm in (self.lmcut, other))
         if theirs > mine:
