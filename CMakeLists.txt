@@ -11,3 +11,13 @@ if(DEFINED SKBUILD_PLATLIB_DIR)
 else()
   install(TARGETS proassist-planner RUNTIME DESTINATION bin)
 endif()
+# The reference planner's compiled LM-cut and h_max (planner/pyext): a CPython extension, built only
+# by pip install; without it lmcut.py and hmax.py compute the same in Python.
+if(DEFINED SKBUILD_PLATLIB_DIR)
+  find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+  Python_add_library(_kernels MODULE WITH_SOABI planner/pyext/kernels_module.cpp
+    planner/pyext/lmcut_kernel.cpp planner/pyext/hmax_kernel.cpp)
+  target_compile_features(_kernels PRIVATE cxx_std_17)
+  target_compile_options(_kernels PRIVATE -Wall -Wextra)
+  install(TARGETS _kernels LIBRARY DESTINATION ${SKBUILD_PLATLIB_DIR}/proassist/planners)
+endif()

@@ -99,7 +99,7 @@ class FromScratch(LMCut):
     """Checks each incremental update of h_max against h_max computed anew."""
 
     def __init__(self, task, keep_ties):
-        super().__init__(task, keep_ties)
+        super().__init__(task, keep_ties, compiled=False)  # the Python steps are checked
         self.updates = 0
 
     def _lower(self, dist, pcf, chosen, cost, cheaper):

@@ -15,6 +15,7 @@ import heapq
 import time
 
 from ..ground.task import Task, iter_bits
+from .kernels import kernel_class
 
 INF = float("inf")
 
@@ -30,8 +31,8 @@ def check_deadline(deadline) -> None:
 
 def max_over(h, belief) -> float:
     """max over the belief's states of h(s), checking ``h.deadline`` as it goes; one
-    C-level pass where every state's value is in ``h.memo`` already (mostly so)."""
-    known = list(map(h.memo.get, belief))
+    C-level pass where every state's value is in ``h.values`` already (mostly so)."""
+    known = list(map(h.values.get, belief))
     if None not in known:
         return max(known, default=0.0)
     best = 0.0
@@ -49,7 +50,7 @@ def max_over(h, belief) -> float:
 class HMax:
     deadline = None  # perf_counter() time after which belief() raises DeadlineReached
 
-    def __init__(self, task: Task):
+    def __init__(self, task: Task, compiled: bool | None = None):
         self.n = len(task.fluents)
         conds, adds, costs = [], [], []
         for a in task.actions:
@@ -67,11 +68,16 @@ class HMax:
         self.free_ops = [u for u, c in enumerate(conds) if not c]
         self.goal = [tuple(iter_bits(pos)) for pos, _ in task.goal]
         self.memo: dict = {}
+        self.values = self.memo  # what max_over looks up
+        kernel = kernel_class("HMaxKernel", compiled)  # the same computation, compiled (kernels.py)
+        self.kernel = None if kernel is None else kernel(conds, adds, costs, self.goal, self.n)
+        self._nbytes = (self.n + 7) // 8
 
     def __call__(self, s: int) -> float:
         v = self.memo.get(s)
         if v is None:
-            v = self.memo[s] = self._compute(s)
+            v = self.memo[s] = (self._compute(s) if self.kernel is None
+                                else self.kernel.compute(s.to_bytes(self._nbytes, "little")))
         return v
 
     def _compute(self, s: int) -> float:

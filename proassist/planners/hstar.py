@@ -56,7 +56,11 @@ class HStar:
         self.task = task
         self.cap = cap
         self.budget = budget  # work all explorations may still do (see above)
-        self.memo: dict = {}
+        self.memo: dict = {}  # state -> h*(s), where explored
+        # state -> what __call__ settled on (h*, or the fallback where s will not be explored),
+        # so that max_over finds a belief's values in one pass once all are known
+        # (logistics_p-p4-3-3: 2·10^6 fallbacks recomputed from their parts in 150 s)
+        self.values: dict = {}
         self.hmax = HMax(task)
         self.lmcut = LMCut(task)
         self.too_large: set = set()
@@ -65,11 +69,13 @@ class HStar:
         self._tests = [(*a.pre[0], None, a) if len(a.pre) == 1 else (0, 0, a.pre, a) for a in task.actions]
 
     def __call__(self, s: int) -> float:
-        v = self.memo.get(s)
+        v = self.values.get(s)
         if v is None:
-            if s in self.too_large or self.budget <= 0:
-                return self.fallback(s)
-            v = self._explore(s)
+            v = self.memo.get(s)
+            if v is None:
+                # once no exploration will start from s, its fallback is final too
+                v = self.fallback(s) if s in self.too_large or self.budget <= 0 else self._explore(s)
+            self.values[s] = v
         return v
 
     def fallback(self, s: int) -> float:
@@ -117,9 +123,10 @@ class HStar:
             if d0 is not None:
                 seeds.append((d0, s))
         dist = costs_to_go(seeds, preds)
+        memo, values = self.memo, self.values
         for s in preds:
-            self.memo.setdefault(s, dist.get(s, INF))
-        return self.memo[s0]
+            values[s] = memo.setdefault(s, dist.get(s, INF))  # exact now: a fallback kept before is replaced
+        return memo[s0]
 
     def belief(self, belief) -> float:
         return max_over(self, belief)

@@ -17,6 +17,10 @@ cost of any plan. (Splitting conditional effects into operators with a cost of
 their own each would count one action several times and overestimate.)
 Goal terms reach an artificial goal fluent through free operators; an artificial
 always-true fluent is the precondition of operators that have none.
+
+``_compute_here`` and the functions it calls are the specification; pip install
+also builds them compiled (kernels.py), the same steps and rules on ties, which
+LMCut uses where built.
 """
 
 from __future__ import annotations
@@ -25,12 +29,14 @@ import heapq
 
 from ..ground.task import Task, iter_bits
 from .hmax import INF
+from .kernels import kernel_class
 
 EPS = 1e-9
 
 
+
 class LMCut:
-    def __init__(self, task: Task, keep_ties: bool = False):
+    def __init__(self, task: Task, keep_ties: bool = False, compiled: bool | None = None):
         n = len(task.fluents)
         negated = 0
         for pos, neg in task.goal:
@@ -89,6 +95,14 @@ class LMCut:
         # every action costs the same c > 0: the landmarks' cost partitioning is c per landmark
         # disjoint from those taken before (belief_landmarks.py)
         self.uniform_cost = costs.pop() if len(costs) == 1 and min(costs | {1.0}) > EPS else None
+        self.kernel = None
+        compiled = kernel_class("LMCutKernel", compiled)
+        if compiled is not None:
+            self.kernel = compiled(self.op_pre, self.op_add, self.op_action, self.action_cost,
+                                   list(self.neg_of.items()), self.n, n, self.true_fluent,
+                                   self.goal_fluent, keep_ties)
+            self._nbytes = (n + 7) // 8
+            self._tuple_number: dict = {}  # a cut's sorted actions -> its landmark number
 
     def __call__(self, s: int) -> float:
         v = self.memo.get(s)
@@ -123,6 +137,21 @@ class LMCut:
         return out
 
     def _compute(self, s: int) -> float:
+        if self.kernel is None:
+            return self._compute_here(s)
+        v, cuts = self.kernel.compute(s.to_bytes(self._nbytes, "little"))
+        if cuts is not None:
+            numbers = self._tuple_number
+            found = []
+            for c in cuts:
+                k = numbers.get(c)
+                if k is None:
+                    k = numbers[c] = self._number(frozenset(c))
+                found.append(k)
+            self.cut_memo[s] = tuple(found)
+        return v
+
+    def _compute_here(self, s: int) -> float:
         init = self.initial_facts(s)
         cost = list(self.action_cost)
         total = 0.0

@@ -119,16 +119,14 @@ class Symmetries:
                 self.mirrors.append(len(self.swaps))
                 self.swaps.append(mirror)
         self._views = _views(task, self._classes)
-        self._ordered = []
-        for cls in ordered:
-            cmask = 0
-            for bit, pairs in self._views.items():
-                if any(o in cls for o, _ in pairs):
-                    cmask |= bit
-            # what each state says of the class's objects, kept per state: a belief's
-            # states come back in belief after belief
-            views = StateMemo(lambda s, cmask=cmask: self._state_views(s, cmask), IMAGES // len(ordered))
-            self._ordered.append((cls, views))
+        self._ordered = ordered
+        self._class_objects = [o for cls in ordered for o in cls]  # the classes' objects, class after class
+        cmask = 0
+        for bit in self._views:
+            cmask |= bit
+        # what each state says of each object, kept per state: a belief's states come
+        # back in belief after belief
+        self._state_views = StateMemo(lambda s: self._views_of(s, cmask), IMAGES)
         self._tree, self._words = self._whole_group()
         limit = max(1, IMAGES // max(1, len(self.swaps)))
         self._images = [StateMemo(sw.state, limit).__getitem__ for sw in self.swaps]
@@ -136,7 +134,7 @@ class Symmetries:
     def generators(self) -> list:
         """Bit permutations (``Swap.state``) that generate the group: the swaps of
         neighbours in each class, and the mirrors."""
-        ks = [self._swap_index[(a, b)] for cls, _ in self._ordered for a, b in zip(cls, cls[1:])]
+        ks = [self._swap_index[(a, b)] for cls in self._ordered for a, b in zip(cls, cls[1:])]
         return [self.swaps[k].state for k in ks + self.mirrors]
 
     @property
@@ -185,10 +183,16 @@ class Symmetries:
         states = list(belief)
         applied: list = []
         ties = []
-        for cls, views in self._ordered:
-            sig = self._signatures(states, views)
-            keys = [sig.get(o, ()) for o in cls]  # follow the objects as they are swapped
+        # each object's invariant: the multiset of what holds of it in each state, as the
+        # sum of those views' hashes, in one C-level pass. A swap within one class leaves
+        # the other classes' invariants as they are (their views write its objects ?), so
+        # they are all taken from the belief as it is.
+        invariants = list(map(sum, zip(*map(self._state_views.__getitem__, states))))
+        start = 0
+        for cls in self._ordered:
             n = len(cls)
+            keys = invariants[start:start + n]  # follows the objects as they are swapped
+            start += n
             for i in range(n - 1):
                 j = min(range(i, n), key=keys.__getitem__)
                 if keys[j] != keys[i]:
@@ -215,7 +219,7 @@ class Symmetries:
         element reached from an earlier one by one of them: ([(parent, swap)], words),
         or (None, None) when it has more than WHOLE_GROUP elements."""
         size = 1
-        for cls, _ in self._ordered:
+        for cls in self._ordered:
             size *= math.factorial(len(cls))
         if not self.swaps or size > WHOLE_GROUP:
             return None, None
@@ -235,8 +239,10 @@ class Symmetries:
                     words.append(words[e] + [k])
         return tree, words
 
-    def _state_views(self, s: int, cmask: int) -> tuple:
-        """(object, its sorted keys) for each object of the class something holds of in s."""
+    def _views_of(self, s: int, cmask: int) -> tuple:
+        """For each object of the classes, in order, a hash of the sorted keys of what
+        holds of it in s (0 where nothing does). 30 bits: sums of them stay machine
+        integers, and a collision only makes the representative a worse guess."""
         by_object: dict = {}
         m = s & cmask
         while m:
@@ -244,17 +250,8 @@ class Symmetries:
             m ^= low
             for o, key in self._views[low]:
                 by_object.setdefault(o, []).append(key)
-        return tuple((o, tuple(sorted(keys))) for o, keys in by_object.items())
-
-    @staticmethod
-    def _signatures(states: list, views) -> dict:
-        """Each object's invariant: the sorted views of it in the states where
-        something holds of it (objects with nothing anywhere are left out)."""
-        per_object: dict = {}
-        for s in states:
-            for o, keys in views[s]:
-                per_object.setdefault(o, []).append(keys)
-        return {o: tuple(sorted(keys)) for o, keys in per_object.items()}
+        return tuple(hash(tuple(sorted(by_object[o]))) & 0x3FFFFFFF if o in by_object else 0
+                     for o in self._class_objects)
 
     def unfold(self, steps: list) -> tuple:
         """Map a plan found over representatives back to the real beliefs.
