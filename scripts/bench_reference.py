@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Benchmark: the reference planner (optimal A*, pure Python) on every instance of
+"""Benchmark: the reference planner (optimal A* in Python, its per-state LM-cut and h_max
+compiled where pip install built them; PROASSIST_PURE_PYTHON=1 for Python alone) on every instance of
 shared/bench/conformant whose B0 has at most --max-belief states, each a whole
 `proassist conformant --planner reference --json` process with the time limit,
 --jobs at a time. The CLI validates every plan it prints (independent validator);

@@ -51,3 +51,17 @@ def test_optimum_does_not_depend_on_the_kept_successors(inst, monkeypatch):
     _, ct, ib = grounded(*cff_files(BENCH / inst))
     r = ReferencePlanner(ct.task, Limits(time_s=30)).solve(ib.states())
     assert r.status == SOLVED and r.cost == bfs_length(ct.task, ib.states())
+
+
+@pytest.mark.parametrize("inst", ["uts/uts_k-04", "logistics/logistics_p-p2-3-3", "dispose/dispose-04-01"])
+def test_kept_representatives_change_nothing(inst, monkeypatch):
+    """A successor met again takes its representative from REPRESENTATIVES' keep; the
+    representative is a function of the belief, so with room for one only the search
+    expands the same beliefs and finds the same plan."""
+    _, ct, ib = grounded(*cff_files(BENCH / inst))
+    runs = []
+    for room in (reference.REPRESENTATIVES, 1):
+        monkeypatch.setattr(reference, "REPRESENTATIVES", room)
+        r = ReferencePlanner(ct.task, Limits(time_s=60)).solve(ib.states())
+        runs.append((r.status, r.cost, r.plan, r.stats["expanded"]))
+    assert runs[0] == runs[1] and runs[0][0] == SOLVED

@@ -45,6 +45,10 @@ from .symmetry import Symmetries
 SMALL_BELIEF = 16
 # successors of states kept, shared out over the actions (a few hundred MB at most)
 SUCCESSORS = 1 << 22
+# bytes of belief keys kept with their representatives: a successor met again (most are:
+# logistics moves two trucks in either order) needs no new one, and the representative
+# is a function of the belief, so the search is the same
+REPRESENTATIVES = 1 << 28
 
 
 class ReferencePlanner(ConformantPlanner):
@@ -114,6 +118,8 @@ class ReferencePlanner(ConformantPlanner):
         sym = self._symmetries or None  # no swap at all: the plain search, at no cost
         successors = self._successors
         keys = BeliefKeys()  # g, hval, parent and the heap hold beliefs by key
+        reps: dict = {}  # a successor's key -> (swaps, its representative's key)
+        reps_limit = max(1, REPRESENTATIVES // (4 * len(start) + 100))
         k0 = keys.key(start)
         g = {k0: 0.0}
         hval = {k0: h0}  # also of the dead-end beliefs, which are never stored in g
@@ -155,8 +161,20 @@ class ReferencePlanner(ConformantPlanner):
                     continue  # a self-loop (uts: a travel from where no world is)
                 rep = images.get(nb)
                 if rep is None:  # one belief per class of symmetric ones (symmetry.py)
-                    rb, swaps = sym.representative(nb) if sym is not None else (nb, ())
-                    rep = images[nb] = (rb, swaps, keys.key(rb))
+                    if sym is None:
+                        rep = (nb, (), keys.key(nb))
+                    else:
+                        raw = keys.key(nb)
+                        met = reps.get(raw)
+                        if met is None:
+                            rb, swaps = sym.representative(nb)
+                            if len(reps) >= reps_limit:
+                                reps.clear()
+                            met = reps[raw] = (swaps, keys.key(rb))
+                            rep = (rb, *met)
+                        else:
+                            rep = (None, *met)  # decoded below if its bound is not known
+                    images[nb] = rep
                 nb, swaps, knb = rep
                 ng = gb + a.cost
                 if ng < g.get(knb, INF):
@@ -164,7 +182,7 @@ class ReferencePlanner(ConformantPlanner):
                         return PlanResult(LIMIT, stats={"expanded": expanded}, message="time limit")
                     hv = hval.get(knb)
                     if hv is None:
-                        hv = hval[knb] = self.heuristic(nb)
+                        hv = hval[knb] = self.heuristic(keys.belief(knb) if nb is None else nb)
                     if hv == INF:
                         continue
                     g[knb] = ng
