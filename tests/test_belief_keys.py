@@ -14,6 +14,7 @@ from proassist.planners import reference
 from proassist.planners.belief_keys import BeliefKeys
 from proassist.planners.memo import StateMemo
 from proassist.planners.reference import ReferencePlanner
+from proassist.planners.symmetry import Symmetries
 
 
 @pytest.mark.parametrize("inst", ["blocksworld/ipc08-blocks-3", "uts/uts_k-04", "dispose/dispose-03-01"])
@@ -53,12 +54,13 @@ def test_optimum_does_not_depend_on_the_kept_successors(inst, monkeypatch):
     assert r.status == SOLVED and r.cost == bfs_length(ct.task, ib.states())
 
 
-@pytest.mark.parametrize("inst", ["uts/uts_k-04", "logistics/logistics_p-p2-3-3", "dispose/dispose-04-01"])
+@pytest.mark.parametrize("inst", ["uts/uts_k-04", "bt/bomb_b5-t5", "safe/safe_safe-10"])
 def test_kept_representatives_change_nothing(inst, monkeypatch):
-    """A successor met again takes its representative from REPRESENTATIVES' keep; the
-    representative is a function of the belief, so with room for one only the search
-    expands the same beliefs and finds the same plan."""
+    """A successor met again takes its greedy representative from REPRESENTATIVES' keep;
+    the representative is a function of the belief, so with room for one only the
+    search expands the same beliefs and finds the same plan."""
     _, ct, ib = grounded(*cff_files(BENCH / inst))
+    assert not Symmetries(ct.task).whole_group  # the greedy representatives, which are kept
     runs = []
     for room in (reference.REPRESENTATIVES, 1):
         monkeypatch.setattr(reference, "REPRESENTATIVES", room)

@@ -123,7 +123,7 @@ class ProjectionTable:
         DeadlineReached."""
         if self.given_up:
             return 0
-        key = frozenset(s & self.pattern for s in belief)
+        key = frozenset(map(self.pattern.__and__, belief))  # (a C-level pass: no generator frame)
         v = self.dist.get(key)
         if v is None:
             v = self._explore(key, deadline)

@@ -45,9 +45,11 @@ from .symmetry import Symmetries
 SMALL_BELIEF = 16
 # successors of states kept, shared out over the actions (a few hundred MB at most)
 SUCCESSORS = 1 << 22
-# bytes of belief keys kept with their representatives: a successor met again (most are:
-# logistics moves two trucks in either order) needs no new one, and the representative
-# is a function of the belief, so the search is the same
+# bytes of belief keys kept with their greedy representatives (symmetry.py): a successor
+# met again (most are: logistics moves two trucks in either order) needs no new one, and
+# the representative is a function of the belief, so the search is the same. Not where
+# the whole group is searched, whose canonical form is cheap (dispose-06-01 with the keep,
+# side by side: 46.6 s against 42.3 s)
 REPRESENTATIVES = 1 << 28
 
 
@@ -161,8 +163,9 @@ class ReferencePlanner(ConformantPlanner):
                     continue  # a self-loop (uts: a travel from where no world is)
                 rep = images.get(nb)
                 if rep is None:  # one belief per class of symmetric ones (symmetry.py)
-                    if sym is None:
-                        rep = (nb, (), keys.key(nb))
+                    if sym is None or sym.whole_group:  # (its canonical form costs less than the keep)
+                        rb, swaps = sym.representative(nb) if sym is not None else (nb, ())
+                        rep = (rb, swaps, keys.key(rb))
                     else:
                         raw = keys.key(nb)
                         met = reps.get(raw)

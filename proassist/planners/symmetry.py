@@ -128,6 +128,7 @@ class Symmetries:
         # back in belief after belief
         self._state_views = StateMemo(lambda s: self._views_of(s, cmask), IMAGES)
         self._tree, self._words = self._whole_group()
+        self.whole_group = self._tree is not None  # representatives canonical (else greedy)
         limit = max(1, IMAGES // max(1, len(self.swaps)))
         self._images = [StateMemo(sw.state, limit).__getitem__ for sw in self.swaps]
 
