@@ -18,6 +18,7 @@ if(DEFINED SKBUILD_PLATLIB_DIR)
   Python_add_library(_kernels MODULE WITH_SOABI planner/pyext/kernels_module.cpp
     planner/pyext/lmcut_kernel.cpp planner/pyext/hmax_kernel.cpp)
   target_compile_features(_kernels PRIVATE cxx_std_17)
-  target_compile_options(_kernels PRIVATE -Wall -Wextra)
+  # (the C API's static type and module objects are filled in field by field)
+  target_compile_options(_kernels PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
   install(TARGETS _kernels LIBRARY DESTINATION ${SKBUILD_PLATLIB_DIR}/proassist/planners)
 endif()

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "pyseq.hpp"
+#include "kernels.hpp"
 
 namespace pa_kernels {
 namespace {

@@ -1,7 +1,7 @@
 // proassist.planners._kernels: the reference planner's per-state heuristics,
 // compiled (lmcut_kernel.cpp, hmax_kernel.cpp). Built by pip install only; the
 // Python modules fall back to their own code, which is the specification, without it.
-#include "pyseq.hpp"
+#include "kernels.hpp"
 
 namespace {
 PyModuleDef module_def = {PyModuleDef_HEAD_INIT, "_kernels",

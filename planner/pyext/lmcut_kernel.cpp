@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "pyseq.hpp"
+#include "kernels.hpp"
 
 namespace pa_kernels {
 namespace {

@@ -34,7 +34,6 @@ from .kernels import kernel_class
 EPS = 1e-9
 
 
-
 class LMCut:
     def __init__(self, task: Task, keep_ties: bool = False, compiled: bool | None = None):
         n = len(task.fluents)

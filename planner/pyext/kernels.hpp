@@ -1,4 +1,5 @@
-// Reading Python sequences of ints into vectors, for the compiled kernels.
+// Shared by the compiled kernels: reading Python sequences into vectors, a state's bits,
+// and the functions that add each kernel's type to the module.
 #pragma once
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
