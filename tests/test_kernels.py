@@ -90,3 +90,16 @@ def test_reference_planner_the_same_with_either(name, monkeypatch):
         r = p.solve(frozenset(ib.states()))
         results.append((r.status, r.cost, r.stats["expanded"]))
     assert results[0] == results[1] and results[0][0] == "solved"
+
+
+def test_without_the_build_the_python_code_runs(monkeypatch):
+    task, [s] = ground_texts(
+        """(define (domain d) (:predicates (p) (g)) (:action a :precondition (p) :effect (g))
+           (:action b :effect (p)))""",
+        """(define (problem q) (:domain d) (:init) (:goal (g)))""")
+    monkeypatch.setattr(kernels, "_kernels", None)
+    lm, hm = LMCut(task), HMax(task)
+    assert lm.kernel is None and hm.kernel is None
+    assert lm(s) == 2 and hm(s) == 2
+    with pytest.raises(RuntimeError, match="not built"):
+        LMCut(task, compiled=True)
