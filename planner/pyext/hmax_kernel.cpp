@@ -78,11 +78,8 @@ struct HMaxObject {
     Operators* ops;
 };
 
-int hmax_init(HMaxObject* self, PyObject* args, PyObject*) {
-    PyObject *conds, *adds, *costs, *goal;
-    int n;
-    if (!PyArg_ParseTuple(args, "OOOOi", &conds, &adds, &costs, &goal, &n)) return -1;
-    auto ops = new Operators();
+// The operators from the constructor's arguments; false with a Python error set.
+bool fill(Operators* ops, PyObject* conds, PyObject* adds, PyObject* costs, PyObject* goal, int n) {
     ops->n = n;
     bool ok = read_int_lists(conds, ops->conds, "conds") && read_int_lists(adds, ops->adds, "adds") &&
               read_doubles(costs, ops->costs, "costs") && read_int_lists(goal, ops->goal, "goal");
@@ -91,10 +88,7 @@ int hmax_init(HMaxObject* self, PyObject* args, PyObject*) {
         PyErr_SetString(PyExc_ValueError, "inconsistent operators");
         ok = false;
     }
-    if (!ok) {
-        delete ops;
-        return -1;
-    }
+    if (!ok) return false;
     ops->watch.resize(n);
     ops->goal_of.resize(n);
     for (size_t u = 0; u < ops->conds.size(); ++u) {
@@ -103,6 +97,21 @@ int hmax_init(HMaxObject* self, PyObject* args, PyObject*) {
     }
     for (size_t k = 0; k < ops->goal.size(); ++k)
         for (int f : ops->goal[k]) ops->goal_of[f].push_back(int(k));
+    return true;
+}
+
+int hmax_init(HMaxObject* self, PyObject* args, PyObject*) {
+    PyObject *conds, *adds, *costs, *goal;
+    int n;
+    if (!PyArg_ParseTuple(args, "OOOOi", &conds, &adds, &costs, &goal, &n)) return -1;
+    Operators* ops = nullptr;
+    if (!guarded([&] {
+            ops = new Operators();
+            return fill(ops, conds, adds, costs, goal, n);
+        })) {
+        delete ops;
+        return -1;
+    }
     delete self->ops;
     self->ops = ops;
     return 0;
@@ -118,10 +127,16 @@ PyObject* hmax_compute(HMaxObject* self, PyObject* arg) {
         PyErr_SetString(PyExc_RuntimeError, "kernel not initialised");
         return nullptr;
     }
-    char* data;
+    const unsigned char* data;
     Py_ssize_t len;
-    if (PyBytes_AsStringAndSize(arg, &data, &len) < 0) return nullptr;
-    return PyFloat_FromDouble(self->ops->compute(reinterpret_cast<const unsigned char*>(data), len));
+    if (!state_bytes(arg, data, len)) return nullptr;
+    double v = 0.0;
+    if (!guarded([&] {
+            v = self->ops->compute(data, len);
+            return true;
+        }))
+        return nullptr;
+    return PyFloat_FromDouble(v);
 }
 
 PyMethodDef hmax_methods[] = {
@@ -142,13 +157,7 @@ bool add_hmax_type(PyObject* module) {
     HMaxType.tp_init = reinterpret_cast<initproc>(hmax_init);
     HMaxType.tp_dealloc = reinterpret_cast<destructor>(hmax_dealloc);
     HMaxType.tp_methods = hmax_methods;
-    if (PyType_Ready(&HMaxType) < 0) return false;
-    Py_INCREF(&HMaxType);
-    if (PyModule_AddObject(module, "HMaxKernel", reinterpret_cast<PyObject*>(&HMaxType)) < 0) {
-        Py_DECREF(&HMaxType);
-        return false;
-    }
-    return true;
+    return add_type(module, HMaxType, "HMaxKernel");
 }
 
 }  // namespace pa_kernels

@@ -4,6 +4,7 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 
+#include <new>
 #include <vector>
 
 namespace pa_kernels {
@@ -68,6 +69,38 @@ inline bool in_range(const std::vector<Ints>& lists, int hi) {
 inline bool bit(const unsigned char* s, Py_ssize_t len, int f) {
     Py_ssize_t byte = f >> 3;
     return byte < len && (s[byte] >> (f & 7) & 1);
+}
+
+// Runs fn, which may allocate; under proassist's memory cap an allocation can fail, and
+// that must reach Python as a MemoryError (the planner reports a memory limit), never
+// abort the process. False when fn fails or memory ran out, with the Python error set.
+template <class F>
+bool guarded(F&& fn) {
+    try {
+        return fn();
+    } catch (const std::bad_alloc&) {
+        PyErr_NoMemory();
+        return false;
+    }
+}
+
+// Readies a kernel's static type and adds it to the module as ``attr``.
+inline bool add_type(PyObject* module, PyTypeObject& type, const char* attr) {
+    if (PyType_Ready(&type) < 0) return false;
+    Py_INCREF(&type);
+    if (PyModule_AddObject(module, attr, reinterpret_cast<PyObject*>(&type)) < 0) {
+        Py_DECREF(&type);
+        return false;
+    }
+    return true;
+}
+
+// The argument of a kernel's compute(): a state as bytes.
+inline bool state_bytes(PyObject* arg, const unsigned char*& data, Py_ssize_t& len) {
+    char* raw;
+    if (PyBytes_AsStringAndSize(arg, &raw, &len) < 0) return false;
+    data = reinterpret_cast<const unsigned char*>(raw);
+    return true;
 }
 
 // The kernels' types, added to the module by its init function.

@@ -234,13 +234,9 @@ struct KernelObject {
     Relaxed* r;
 };
 
-int kernel_init(KernelObject* self, PyObject* args, PyObject*) {
-    PyObject *pre, *add, *action, *costs, *neg;
-    int n, n_fluents, true_fluent, goal_fluent, keep_ties;
-    if (!PyArg_ParseTuple(args, "OOOOOiiiip", &pre, &add, &action, &costs, &neg, &n, &n_fluents,
-                          &true_fluent, &goal_fluent, &keep_ties))
-        return -1;
-    auto r = new Relaxed();
+// The relaxed task from the constructor's arguments; false with a Python error set.
+bool fill(Relaxed* r, PyObject* pre, PyObject* add, PyObject* action, PyObject* costs, PyObject* neg,
+          int n, int n_fluents, int true_fluent, int goal_fluent, int keep_ties) {
     r->n = n;
     r->n_fluents = n_fluents;
     r->true_fluent = true_fluent;
@@ -263,10 +259,7 @@ int kernel_init(KernelObject* self, PyObject* args, PyObject*) {
             PyErr_SetString(PyExc_ValueError, "neg_of holds pairs");
             ok = false;
         }
-    if (!ok) {
-        delete r;
-        return -1;
-    }
+    if (!ok) return false;
     for (const Ints& p : neg_pairs) r->neg_of.emplace_back(p[0], p[1]);
     r->watch.resize(n);
     r->adders.resize(n);
@@ -286,6 +279,23 @@ int kernel_init(KernelObject* self, PyObject* args, PyObject*) {
         a.erase(std::unique(a.begin(), a.end()), a.end());
     }
     r->kept.assign(n_actions, 0);
+    return true;
+}
+
+int kernel_init(KernelObject* self, PyObject* args, PyObject*) {
+    PyObject *pre, *add, *action, *costs, *neg;
+    int n, n_fluents, true_fluent, goal_fluent, keep_ties;
+    if (!PyArg_ParseTuple(args, "OOOOOiiiip", &pre, &add, &action, &costs, &neg, &n, &n_fluents,
+                          &true_fluent, &goal_fluent, &keep_ties))
+        return -1;
+    Relaxed* r = nullptr;
+    if (!guarded([&] {
+            r = new Relaxed();
+            return fill(r, pre, add, action, costs, neg, n, n_fluents, true_fluent, goal_fluent, keep_ties);
+        })) {
+        delete r;
+        return -1;
+    }
     delete self->r;
     self->r = r;
     return 0;
@@ -301,11 +311,16 @@ PyObject* kernel_compute(KernelObject* self, PyObject* arg) {
         PyErr_SetString(PyExc_RuntimeError, "kernel not initialised");
         return nullptr;
     }
-    char* data;
+    const unsigned char* data;
     Py_ssize_t len;
-    if (PyBytes_AsStringAndSize(arg, &data, &len) < 0) return nullptr;
+    if (!state_bytes(arg, data, len)) return nullptr;
     std::vector<Ints> landmarks;
-    double v = self->r->compute(reinterpret_cast<const unsigned char*>(data), len, landmarks);
+    double v = 0.0;
+    if (!guarded([&] {
+            v = self->r->compute(data, len, landmarks);
+            return true;
+        }))
+        return nullptr;
     if (v == INF) return Py_BuildValue("(dO)", v, Py_None);
     PyObject* cuts = PyTuple_New(Py_ssize_t(landmarks.size()));
     if (!cuts) return nullptr;
@@ -315,11 +330,17 @@ PyObject* kernel_compute(KernelObject* self, PyObject* arg) {
             Py_DECREF(cuts);
             return nullptr;
         }
-        for (size_t j = 0; j < landmarks[i].size(); ++j) PyTuple_SET_ITEM(t, j, PyLong_FromLong(landmarks[i][j]));
-        PyTuple_SET_ITEM(cuts, i, t);
+        PyTuple_SET_ITEM(cuts, i, t);  // cuts owns t from here
+        for (size_t j = 0; j < landmarks[i].size(); ++j) {
+            PyObject* a = PyLong_FromLong(landmarks[i][j]);
+            if (!a) {
+                Py_DECREF(cuts);
+                return nullptr;
+            }
+            PyTuple_SET_ITEM(t, j, a);
+        }
     }
-    PyObject* out = Py_BuildValue("(dN)", v, cuts);
-    return out;
+    return Py_BuildValue("(dN)", v, cuts);
 }
 
 PyMethodDef kernel_methods[] = {
@@ -341,13 +362,7 @@ bool add_lmcut_type(PyObject* module) {
     KernelType.tp_init = reinterpret_cast<initproc>(kernel_init);
     KernelType.tp_dealloc = reinterpret_cast<destructor>(kernel_dealloc);
     KernelType.tp_methods = kernel_methods;
-    if (PyType_Ready(&KernelType) < 0) return false;
-    Py_INCREF(&KernelType);
-    if (PyModule_AddObject(module, "LMCutKernel", reinterpret_cast<PyObject*>(&KernelType)) < 0) {
-        Py_DECREF(&KernelType);
-        return false;
-    }
-    return true;
+    return add_type(module, KernelType, "LMCutKernel");
 }
 
 }  // namespace pa_kernels
