@@ -37,7 +37,7 @@ struct Relaxed {
     std::vector<double> dist, cost;
     Ints pcf, missing;
     std::vector<Ints> chosen;  // fluent -> the operators whose precondition choice it is
-    std::vector<char> flag, zone, seen, in_cut, kept;
+    std::vector<char> flag, zone, seen, kept;
 
     void hmax(const Ints& init) {
         dist.assign(n, INF);
