@@ -73,11 +73,6 @@ struct Operators {
     }
 };
 
-struct HMaxObject {
-    PyObject_HEAD
-    Operators* ops;
-};
-
 // The operators from the constructor's arguments; false with a Python error set.
 bool fill(Operators* ops, PyObject* conds, PyObject* adds, PyObject* costs, PyObject* goal, int n) {
     ops->n = n;
@@ -100,39 +95,21 @@ bool fill(Operators* ops, PyObject* conds, PyObject* adds, PyObject* costs, PyOb
     return true;
 }
 
-int hmax_init(HMaxObject* self, PyObject* args, PyObject*) {
+int hmax_init(PyObject* self, PyObject* args, PyObject*) {
     PyObject *conds, *adds, *costs, *goal;
     int n;
     if (!PyArg_ParseTuple(args, "OOOOi", &conds, &adds, &costs, &goal, &n)) return -1;
-    Operators* ops = nullptr;
-    if (!guarded([&] {
-            ops = new Operators();
-            return fill(ops, conds, adds, costs, goal, n);
-        })) {
-        delete ops;
-        return -1;
-    }
-    delete self->ops;
-    self->ops = ops;
-    return 0;
+    return holder_init<Operators>(self, [&](Operators* ops) { return fill(ops, conds, adds, costs, goal, n); });
 }
 
-void hmax_dealloc(HMaxObject* self) {
-    delete self->ops;
-    Py_TYPE(self)->tp_free(reinterpret_cast<PyObject*>(self));
-}
-
-PyObject* hmax_compute(HMaxObject* self, PyObject* arg) {
-    if (!self->ops) {
-        PyErr_SetString(PyExc_RuntimeError, "kernel not initialised");
-        return nullptr;
-    }
+PyObject* hmax_compute(PyObject* self, PyObject* arg) {
     const unsigned char* data;
     Py_ssize_t len;
-    if (!state_bytes(arg, data, len)) return nullptr;
+    Operators* ops = holder_kernel<Operators>(self, arg, data, len);
+    if (!ops) return nullptr;
     double v = 0.0;
     if (!guarded([&] {
-            v = self->ops->compute(data, len);
+            v = ops->compute(data, len);
             return true;
         }))
         return nullptr;
@@ -140,8 +117,7 @@ PyObject* hmax_compute(HMaxObject* self, PyObject* arg) {
 }
 
 PyMethodDef hmax_methods[] = {
-    {"compute", reinterpret_cast<PyCFunction>(hmax_compute), METH_O,
-     "compute(state as little-endian bytes) -> h_max"},
+    {"compute", hmax_compute, METH_O, "compute(state as little-endian bytes) -> h_max"},
     {nullptr, nullptr, 0, nullptr}};
 
 PyTypeObject HMaxType = {PyVarObject_HEAD_INIT(nullptr, 0)};
@@ -149,15 +125,8 @@ PyTypeObject HMaxType = {PyVarObject_HEAD_INIT(nullptr, 0)};
 }  // namespace
 
 bool add_hmax_type(PyObject* module) {
-    HMaxType.tp_name = "proassist.planners._kernels.HMaxKernel";
-    HMaxType.tp_basicsize = sizeof(HMaxObject);
-    HMaxType.tp_flags = Py_TPFLAGS_DEFAULT;
-    HMaxType.tp_doc = "HMaxKernel(conds, adds, costs, goal terms, n)";
-    HMaxType.tp_new = PyType_GenericNew;
-    HMaxType.tp_init = reinterpret_cast<initproc>(hmax_init);
-    HMaxType.tp_dealloc = reinterpret_cast<destructor>(hmax_dealloc);
-    HMaxType.tp_methods = hmax_methods;
-    return add_type(module, HMaxType, "HMaxKernel");
+    return add_holder_type<Operators>(module, HMaxType, "proassist.planners._kernels.HMaxKernel", "HMaxKernel",
+                                      "HMaxKernel(conds, adds, costs, goal terms, n)", hmax_init, hmax_methods);
 }
 
 }  // namespace pa_kernels

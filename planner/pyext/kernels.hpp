@@ -1,5 +1,5 @@
 // Shared by the compiled kernels: reading Python sequences into vectors, a state's bits,
-// and the functions that add each kernel's type to the module.
+// the Python object that owns a kernel, and the functions that add each kernel's type.
 #pragma once
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -11,51 +11,36 @@ namespace pa_kernels {
 
 using Ints = std::vector<int>;
 
-inline bool read_ints(PyObject* seq, Ints& out, const char* what) {
+// A Python sequence into a vector, each item by convert(item, slot) (false on a Python error).
+template <class T, class Convert>
+bool read_seq(PyObject* seq, std::vector<T>& out, const char* what, Convert convert) {
     PyObject* fast = PySequence_Fast(seq, what);
     if (!fast) return false;
     Py_ssize_t k = PySequence_Fast_GET_SIZE(fast);
     out.resize(k);
-    for (Py_ssize_t i = 0; i < k; ++i) {
-        long v = PyLong_AsLong(PySequence_Fast_GET_ITEM(fast, i));
-        if (v == -1 && PyErr_Occurred()) {
-            Py_DECREF(fast);
-            return false;
-        }
-        out[i] = int(v);
-    }
+    bool ok = true;
+    for (Py_ssize_t i = 0; i < k && ok; ++i) ok = convert(PySequence_Fast_GET_ITEM(fast, i), out[i]);
     Py_DECREF(fast);
-    return true;
+    return ok;
+}
+
+inline bool read_ints(PyObject* seq, Ints& out, const char* what) {
+    return read_seq(seq, out, what, [](PyObject* x, int& v) {
+        long l = PyLong_AsLong(x);
+        v = int(l);
+        return !(l == -1 && PyErr_Occurred());
+    });
 }
 
 inline bool read_int_lists(PyObject* seq, std::vector<Ints>& out, const char* what) {
-    PyObject* fast = PySequence_Fast(seq, what);
-    if (!fast) return false;
-    Py_ssize_t k = PySequence_Fast_GET_SIZE(fast);
-    out.resize(k);
-    for (Py_ssize_t i = 0; i < k; ++i)
-        if (!read_ints(PySequence_Fast_GET_ITEM(fast, i), out[i], what)) {
-            Py_DECREF(fast);
-            return false;
-        }
-    Py_DECREF(fast);
-    return true;
+    return read_seq(seq, out, what, [what](PyObject* x, Ints& v) { return read_ints(x, v, what); });
 }
 
 inline bool read_doubles(PyObject* seq, std::vector<double>& out, const char* what) {
-    PyObject* fast = PySequence_Fast(seq, what);
-    if (!fast) return false;
-    Py_ssize_t k = PySequence_Fast_GET_SIZE(fast);
-    out.resize(k);
-    for (Py_ssize_t i = 0; i < k; ++i) {
-        out[i] = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(fast, i));
-        if (PyErr_Occurred()) {
-            Py_DECREF(fast);
-            return false;
-        }
-    }
-    Py_DECREF(fast);
-    return true;
+    return read_seq(seq, out, what, [](PyObject* x, double& v) {
+        v = PyFloat_AsDouble(x);
+        return !PyErr_Occurred();
+    });
 }
 
 inline bool in_range(const std::vector<Ints>& lists, int hi) {
@@ -84,22 +69,70 @@ bool guarded(F&& fn) {
     }
 }
 
-// Readies a kernel's static type and adds it to the module as ``attr``.
-inline bool add_type(PyObject* module, PyTypeObject& type, const char* attr) {
+// The Python object that owns one kernel of type T (its relaxed task and scratch space).
+template <class T>
+struct Holder {
+    PyObject_HEAD
+    T* kernel;
+};
+
+// tp_init's body: the holder's kernel replaced by a new one that fill(T*) sets up (false
+// with a Python error set).
+template <class T, class Fill>
+int holder_init(PyObject* self, Fill&& fill) {
+    T* made = nullptr;
+    if (!guarded([&] {
+            made = new T();
+            return fill(made);
+        })) {
+        delete made;
+        return -1;
+    }
+    auto holder = reinterpret_cast<Holder<T>*>(self);
+    delete holder->kernel;
+    holder->kernel = made;
+    return 0;
+}
+
+template <class T>
+void holder_dealloc(PyObject* self) {
+    delete reinterpret_cast<Holder<T>*>(self)->kernel;
+    Py_TYPE(self)->tp_free(self);
+}
+
+// The start of compute(state): the holder's kernel and the state's bytes, or nullptr with
+// a Python error set.
+template <class T>
+T* holder_kernel(PyObject* self, PyObject* arg, const unsigned char*& data, Py_ssize_t& len) {
+    T* kernel = reinterpret_cast<Holder<T>*>(self)->kernel;
+    if (!kernel) {
+        PyErr_SetString(PyExc_RuntimeError, "kernel not initialised");
+        return nullptr;
+    }
+    char* raw;
+    if (PyBytes_AsStringAndSize(arg, &raw, &len) < 0) return nullptr;
+    data = reinterpret_cast<const unsigned char*>(raw);
+    return kernel;
+}
+
+// Holder<T>'s static type, readied and added to the module as ``attr``.
+template <class T>
+bool add_holder_type(PyObject* module, PyTypeObject& type, const char* name, const char* attr,
+                     const char* doc, initproc init, PyMethodDef* methods) {
+    type.tp_name = name;
+    type.tp_basicsize = sizeof(Holder<T>);
+    type.tp_flags = Py_TPFLAGS_DEFAULT;
+    type.tp_doc = doc;
+    type.tp_new = PyType_GenericNew;
+    type.tp_init = init;
+    type.tp_dealloc = holder_dealloc<T>;
+    type.tp_methods = methods;
     if (PyType_Ready(&type) < 0) return false;
     Py_INCREF(&type);
     if (PyModule_AddObject(module, attr, reinterpret_cast<PyObject*>(&type)) < 0) {
         Py_DECREF(&type);
         return false;
     }
-    return true;
-}
-
-// The argument of a kernel's compute(): a state as bytes.
-inline bool state_bytes(PyObject* arg, const unsigned char*& data, Py_ssize_t& len) {
-    char* raw;
-    if (PyBytes_AsStringAndSize(arg, &raw, &len) < 0) return false;
-    data = reinterpret_cast<const unsigned char*>(raw);
     return true;
 }
 

@@ -39,6 +39,15 @@ struct Relaxed {
     std::vector<Ints> chosen;  // fluent -> the operators whose precondition choice it is
     std::vector<char> flag, zone, seen, kept;
 
+    // operator o reached at cost c: its effects get cheaper where that is less
+    void relax(int o, double c, Heap& heap) {
+        for (int g : op_add[o])
+            if (c < dist[g]) {
+                dist[g] = c;
+                heap.emplace(c, g);
+            }
+    }
+
     void hmax(const Ints& init) {
         dist.assign(n, INF);
         pcf.assign(op_pre.size(), -1);
@@ -60,12 +69,7 @@ struct Relaxed {
                 if (--missing[o] == 0) {
                     pcf[o] = f;
                     chosen[f].push_back(o);
-                    double c = d + cost[op_action[o]];
-                    for (int g : op_add[o])
-                        if (c < dist[g]) {
-                            dist[g] = c;
-                            heap.emplace(c, g);
-                        }
+                    relax(o, d + cost[op_action[o]], heap);
                 }
             }
         }
@@ -75,14 +79,7 @@ struct Relaxed {
         Heap heap;
         for (int a : cheaper)
             for (int o : ops_of[a])
-                if (pcf[o] >= 0) {
-                    double c = dist[pcf[o]] + cost[a];
-                    for (int g : op_add[o])
-                        if (c < dist[g]) {
-                            dist[g] = c;
-                            heap.emplace(c, g);
-                        }
-                }
+                if (pcf[o] >= 0) relax(o, dist[pcf[o]] + cost[a], heap);
         Ints snapshot;
         while (!heap.empty()) {
             auto [d, f] = heap.top();
@@ -103,12 +100,7 @@ struct Relaxed {
                     from.erase(std::find(from.begin(), from.end(), o));
                     chosen[choice].push_back(o);
                 }
-                double c = top + cost[op_action[o]];
-                for (int g : op_add[o])
-                    if (c < dist[g]) {
-                        dist[g] = c;
-                        heap.emplace(c, g);
-                    }
+                relax(o, top + cost[op_action[o]], heap);
             }
         }
     }
@@ -229,11 +221,6 @@ struct Relaxed {
     }
 };
 
-struct KernelObject {
-    PyObject_HEAD
-    Relaxed* r;
-};
-
 // The relaxed task from the constructor's arguments; false with a Python error set.
 bool fill(Relaxed* r, PyObject* pre, PyObject* add, PyObject* action, PyObject* costs, PyObject* neg,
           int n, int n_fluents, int true_fluent, int goal_fluent, int keep_ties) {
@@ -282,42 +269,26 @@ bool fill(Relaxed* r, PyObject* pre, PyObject* add, PyObject* action, PyObject* 
     return true;
 }
 
-int kernel_init(KernelObject* self, PyObject* args, PyObject*) {
+int kernel_init(PyObject* self, PyObject* args, PyObject*) {
     PyObject *pre, *add, *action, *costs, *neg;
     int n, n_fluents, true_fluent, goal_fluent, keep_ties;
     if (!PyArg_ParseTuple(args, "OOOOOiiiip", &pre, &add, &action, &costs, &neg, &n, &n_fluents,
                           &true_fluent, &goal_fluent, &keep_ties))
         return -1;
-    Relaxed* r = nullptr;
-    if (!guarded([&] {
-            r = new Relaxed();
-            return fill(r, pre, add, action, costs, neg, n, n_fluents, true_fluent, goal_fluent, keep_ties);
-        })) {
-        delete r;
-        return -1;
-    }
-    delete self->r;
-    self->r = r;
-    return 0;
+    return holder_init<Relaxed>(self, [&](Relaxed* r) {
+        return fill(r, pre, add, action, costs, neg, n, n_fluents, true_fluent, goal_fluent, keep_ties);
+    });
 }
 
-void kernel_dealloc(KernelObject* self) {
-    delete self->r;
-    Py_TYPE(self)->tp_free(reinterpret_cast<PyObject*>(self));
-}
-
-PyObject* kernel_compute(KernelObject* self, PyObject* arg) {
-    if (!self->r) {
-        PyErr_SetString(PyExc_RuntimeError, "kernel not initialised");
-        return nullptr;
-    }
+PyObject* kernel_compute(PyObject* self, PyObject* arg) {
     const unsigned char* data;
     Py_ssize_t len;
-    if (!state_bytes(arg, data, len)) return nullptr;
+    Relaxed* r = holder_kernel<Relaxed>(self, arg, data, len);
+    if (!r) return nullptr;
     std::vector<Ints> landmarks;
     double v = 0.0;
     if (!guarded([&] {
-            v = self->r->compute(data, len, landmarks);
+            v = r->compute(data, len, landmarks);
             return true;
         }))
         return nullptr;
@@ -344,7 +315,7 @@ PyObject* kernel_compute(KernelObject* self, PyObject* arg) {
 }
 
 PyMethodDef kernel_methods[] = {
-    {"compute", reinterpret_cast<PyCFunction>(kernel_compute), METH_O,
+    {"compute", kernel_compute, METH_O,
      "compute(state as little-endian bytes) -> (value, cuts as tuples of actions, or None at a dead end)"},
     {nullptr, nullptr, 0, nullptr}};
 
@@ -353,16 +324,10 @@ PyTypeObject KernelType = {PyVarObject_HEAD_INIT(nullptr, 0)};
 }  // namespace
 
 bool add_lmcut_type(PyObject* module) {
-    KernelType.tp_name = "proassist.planners._kernels.LMCutKernel";
-    KernelType.tp_basicsize = sizeof(KernelObject);
-    KernelType.tp_flags = Py_TPFLAGS_DEFAULT;
-    KernelType.tp_doc = "LMCutKernel(op_pre, op_add, op_action, action_cost, neg_of, n, n_fluents, "
-                        "true_fluent, goal_fluent, keep_ties)";
-    KernelType.tp_new = PyType_GenericNew;
-    KernelType.tp_init = reinterpret_cast<initproc>(kernel_init);
-    KernelType.tp_dealloc = reinterpret_cast<destructor>(kernel_dealloc);
-    KernelType.tp_methods = kernel_methods;
-    return add_type(module, KernelType, "LMCutKernel");
+    return add_holder_type<Relaxed>(module, KernelType, "proassist.planners._kernels.LMCutKernel", "LMCutKernel",
+                                    "LMCutKernel(op_pre, op_add, op_action, action_cost, neg_of, n, n_fluents, "
+                                    "true_fluent, goal_fluent, keep_ties)",
+                                    kernel_init, kernel_methods);
 }
 
 }  // namespace pa_kernels

@@ -95,11 +95,11 @@ class LMCut:
         # disjoint from those taken before (belief_landmarks.py)
         self.uniform_cost = costs.pop() if len(costs) == 1 and min(costs | {1.0}) > EPS else None
         self.kernel = None
-        compiled = kernel_class("LMCutKernel", compiled)
-        if compiled is not None:
-            self.kernel = compiled(self.op_pre, self.op_add, self.op_action, self.action_cost,
-                                   list(self.neg_of.items()), self.n, n, self.true_fluent,
-                                   self.goal_fluent, keep_ties)
+        kernel = kernel_class("LMCutKernel", compiled)  # the same computation, compiled (kernels.py)
+        if kernel is not None:
+            self.kernel = kernel(self.op_pre, self.op_add, self.op_action, self.action_cost,
+                                 list(self.neg_of.items()), self.n, n, self.true_fluent,
+                                 self.goal_fluent, keep_ties)
             self._nbytes = (n + 7) // 8
             self._tuple_number: dict = {}  # a cut's sorted actions -> its landmark number
 

@@ -53,6 +53,33 @@ SUCCESSORS = 1 << 22
 REPRESENTATIVES = 1 << 28
 
 
+def _representatives(sym, keys: BeliefKeys, room: int):
+    """successor belief -> (its representative, or None where only its key is at hand;
+    the swaps that lead there; the representative's key). Greedy representatives are
+    kept by the successor's key, up to ``room`` of them (REPRESENTATIVES); the whole
+    group's canonical form costs less than the keep."""
+    if sym is None:
+        return lambda nb: (nb, (), keys.key(nb))
+    if sym.whole_group:
+        def canonical(nb):
+            rb, swaps = sym.representative(nb)
+            return rb, swaps, keys.key(rb)
+        return canonical
+    kept: dict = {}  # a successor's key -> (swaps, its representative's key)
+
+    def greedy(nb):
+        raw = keys.key(nb)
+        met = kept.get(raw)
+        if met is not None:
+            return (None, *met)
+        rb, swaps = sym.representative(nb)
+        if len(kept) >= room:
+            kept.clear()
+        met = kept[raw] = (swaps, keys.key(rb))
+        return (rb, *met)
+    return greedy
+
+
 class ReferencePlanner(ConformantPlanner):
     name = "reference"
     optimal = True
@@ -120,8 +147,7 @@ class ReferencePlanner(ConformantPlanner):
         sym = self._symmetries or None  # no swap at all: the plain search, at no cost
         successors = self._successors
         keys = BeliefKeys()  # g, hval, parent and the heap hold beliefs by key
-        reps: dict = {}  # a successor's key -> (swaps, its representative's key)
-        reps_limit = max(1, REPRESENTATIVES // (4 * len(start) + 100))
+        represent = _representatives(sym, keys, max(1, REPRESENTATIVES // (4 * len(start) + 100)))
         k0 = keys.key(start)
         g = {k0: 0.0}
         hval = {k0: h0}  # also of the dead-end beliefs, which are never stored in g
@@ -163,22 +189,8 @@ class ReferencePlanner(ConformantPlanner):
                     continue  # a self-loop (uts: a travel from where no world is)
                 rep = images.get(nb)
                 if rep is None:  # one belief per class of symmetric ones (symmetry.py)
-                    if sym is None or sym.whole_group:  # (its canonical form costs less than the keep)
-                        rb, swaps = sym.representative(nb) if sym is not None else (nb, ())
-                        rep = (rb, swaps, keys.key(rb))
-                    else:
-                        raw = keys.key(nb)
-                        met = reps.get(raw)
-                        if met is None:
-                            rb, swaps = sym.representative(nb)
-                            if len(reps) >= reps_limit:
-                                reps.clear()
-                            met = reps[raw] = (swaps, keys.key(rb))
-                            rep = (rb, *met)
-                        else:
-                            rep = (None, *met)  # decoded below if its bound is not known
-                    images[nb] = rep
-                nb, swaps, knb = rep
+                    rep = images[nb] = represent(nb)
+                nb, swaps, knb = rep  # nb None: decoded below if its bound is not known
                 ng = gb + a.cost
                 if ng < g.get(knb, INF):
                     if deadline is not None and time.perf_counter() > deadline:
