@@ -1,5 +1,6 @@
 """The reference planner's compact storage: beliefs as packed state numbers
-(planners/belief_keys.py) and bounded memos of functions of states (planners/memo.py)."""
+(planners/belief_keys.py), bounded memos of functions of states (planners/memo.py) and
+the kept successors (planners/belief_space.py)."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import pytest
 from conftest import BENCH
 from helpers import bfs_length, cff_files, grounded, reachable_beliefs
 from proassist.planners import SOLVED, Limits
-from proassist.planners import reference
+from proassist.planners import belief_space, reference
 from proassist.planners.belief_keys import BeliefKeys
 from proassist.planners.memo import StateMemo
 from proassist.planners.reference import ReferencePlanner
@@ -44,11 +45,13 @@ def test_state_memo_is_the_function_and_starts_again_at_its_limit():
     assert [memo[s] for s in (2, 5)] == [4, 25] and calls == [2, 3, 4, 5, 2]
 
 
+@pytest.mark.parametrize("pure", ["1", "0"])
 @pytest.mark.parametrize("inst", ["blocksworld/ipc08-blocks-2", "uts/uts_k-02", "dispose/dispose-02-01"])
-def test_optimum_does_not_depend_on_the_kept_successors(inst, monkeypatch):
-    """Each action keeps its states' successors up to a share of SUCCESSORS; with room
-    for one only, the planner still finds the breadth-first optimum."""
-    monkeypatch.setattr(reference, "SUCCESSORS", 1)
+def test_optimum_does_not_depend_on_the_kept_successors(inst, pure, monkeypatch):
+    """States' successors are kept up to SUCCESSORS (belief_space.py); with room for one
+    only, the planner still finds the breadth-first optimum, compiled or not."""
+    monkeypatch.setattr(belief_space, "SUCCESSORS", 1)
+    monkeypatch.setenv("PROASSIST_PURE_PYTHON", pure)
     _, ct, ib = grounded(*cff_files(BENCH / inst))
     r = ReferencePlanner(ct.task, Limits(time_s=30)).solve(ib.states())
     assert r.status == SOLVED and r.cost == bfs_length(ct.task, ib.states())

@@ -1,10 +1,11 @@
 """The compiled heuristics (planner/pyext) against their specification, the Python
-code of lmcut.py and hmax.py: on the states of random walks over bench instances
-from every family with conditional effects, negative conditions or disjunctions,
-LM-cut gives the same value and the same landmarks, in the same order, under both
-rules on ties, and h_max the same value; the reference planner finds the same optima
-and expands the same beliefs with either. pip install builds them, so a missing
-build fails here rather than being skipped."""
+code of lmcut.py and hmax.py (the compiled beliefs and successors of belief_space.py:
+test_belief_space.py): on the states of random walks over bench instances from every
+family with conditional effects, negative conditions or disjunctions, LM-cut gives the
+same value and the same landmarks, in the same order, under both rules on ties, and
+h_max the same value; the reference planner finds the same optima and expands the same
+beliefs with either. pip install builds them, so a missing build fails here rather
+than being skipped."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ import pytest
 from conftest import BENCH
 from helpers import cff_files, ground_texts, grounded, reachable_beliefs
 from proassist.planners import kernels
+from proassist.planners.belief_space import BeliefSpace, CompiledBeliefSpace
 from proassist.planners.hmax import INF, HMax
 from proassist.planners.interface import Limits
 from proassist.planners.lmcut import LMCut
@@ -87,6 +89,7 @@ def test_reference_planner_the_same_with_either(name, monkeypatch):
         monkeypatch.setenv("PROASSIST_PURE_PYTHON", pure)
         p = ReferencePlanner(ct.task, Limits(time_s=60))
         assert (p.lmcut.kernel is None) == (p.h.hmax.kernel is None) == (pure == "1")
+        assert isinstance(p.space, CompiledBeliefSpace) == (pure == "0")
         r = p.solve(frozenset(ib.states()))
         results.append((r.status, r.cost, r.stats["expanded"]))
     assert results[0] == results[1] and results[0][0] == "solved"
@@ -100,6 +103,7 @@ def test_without_the_build_the_python_code_runs(monkeypatch):
     monkeypatch.setattr(kernels, "_kernels", None)
     lm, hm = LMCut(task), HMax(task)
     assert lm.kernel is None and hm.kernel is None
+    assert isinstance(ReferencePlanner(task).space, BeliefSpace)
     assert lm(s) == 2 and hm(s) == 2
     with pytest.raises(RuntimeError, match="not built"):
         LMCut(task, compiled=True)

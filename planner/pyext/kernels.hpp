@@ -139,5 +139,6 @@ bool add_holder_type(PyObject* module, PyTypeObject& type, const char* name, con
 // The kernels' types, added to the module by its init function.
 bool add_lmcut_type(PyObject* module);
 bool add_hmax_type(PyObject* module);
+bool add_belief_space_type(PyObject* module);
 
 }  // namespace pa_kernels

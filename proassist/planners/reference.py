@@ -15,8 +15,9 @@ SMALL_BELIEF states, the other two are not computed in that search.
 Where objects are symmetric (symmetry.py: swaps of two objects, and mirrors, that
 map the task onto itself), each new belief is replaced by a representative of its class,
 and the plan found over representatives is mapped back to real actions.
-The search's tables hold each belief as a compact key (belief_keys.py), and each
-action's successors of states are kept (memo.py): beliefs share most of their states.
+The search's tables hold each belief as a compact key, and each action's successors
+of states are kept: beliefs share most of their states (belief_space.py, compiled
+where pip install built it).
 """
 
 from __future__ import annotations
@@ -25,16 +26,14 @@ import heapq
 import itertools
 import time
 
-from ..belief.update import known
 from ..ground.task import holds
-from .belief_keys import BeliefKeys
 from .belief_landmarks import landmark_bound
+from .belief_space import belief_space
 from .belief_pdb import PatternBound
 from .hmax import INF, DeadlineReached, HMax
 from .hstar import HStar
 from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
 from .lmcut import LMCut
-from .memo import StateMemo
 from .symmetry import Symmetries
 
 
@@ -43,8 +42,6 @@ from .symmetry import Symmetries
 # states than this, the search goes without them: uts_k-03 (6 states) needs them,
 # logistics_p-p3-3-3 (27) and comm_c-08 (512) are faster without
 SMALL_BELIEF = 16
-# successors of states kept, shared out over the actions (a few hundred MB at most)
-SUCCESSORS = 1 << 22
 # bytes of belief keys kept with their greedy representatives (symmetry.py): a successor
 # met again (most are: logistics moves two trucks in either order) needs no new one, and
 # the representative is a function of the belief, so the search is the same. Not where
@@ -53,29 +50,28 @@ SUCCESSORS = 1 << 22
 REPRESENTATIVES = 1 << 28
 
 
-def _representatives(sym, keys: BeliefKeys, room: int):
-    """successor belief -> (its representative, or None where only its key is at hand;
+def _representatives(sym, space, room: int):
+    """successor's key -> (its representative, or None where only its key is at hand;
     the swaps that lead there; the representative's key). Greedy representatives are
     kept by the successor's key, up to ``room`` of them (REPRESENTATIVES); the whole
     group's canonical form costs less than the keep."""
     if sym is None:
-        return lambda nb: (nb, (), keys.key(nb))
+        return lambda raw: (None, (), raw)
     if sym.whole_group:
-        def canonical(nb):
-            rb, swaps = sym.representative(nb)
-            return rb, swaps, keys.key(rb)
+        def canonical(raw):
+            rb, swaps = sym.representative(space.belief(raw))
+            return rb, swaps, space.key(rb)
         return canonical
     kept: dict = {}  # a successor's key -> (swaps, its representative's key)
 
-    def greedy(nb):
-        raw = keys.key(nb)
+    def greedy(raw):
         met = kept.get(raw)
         if met is not None:
             return (None, *met)
-        rb, swaps = sym.representative(nb)
+        rb, swaps, rk = space.greedy(raw, sym)
         if len(kept) >= room:
             kept.clear()
-        met = kept[raw] = (swaps, keys.key(rb))
+        met = kept[raw] = (swaps, rk)
         return (rb, *met)
     return greedy
 
@@ -94,9 +90,7 @@ class ReferencePlanner(ConformantPlanner):
         self.use_symmetry = symmetry
         self._symmetries = None  # found on the first search: a planner may never be asked
         self._ties_picked = False  # see _pick_ties
-        limit = max(1, SUCCESSORS // max(1, len(task.actions)))  # each action's projected successors
-        self._successors = [StateMemo(lambda s, a=a, m=self.mask: a.apply(s) & m, limit).__getitem__
-                            for a in task.actions]
+        self.space = belief_space(task, self.mask, self.merge)
 
     def heuristic(self, b) -> float:
         if self.patterns is None:
@@ -124,7 +118,7 @@ class ReferencePlanner(ConformantPlanner):
 
     def _search(self, start: frozenset, deadline) -> PlanResult:
         task, lim = self.task, self.limits
-        goal, merge = task.goal, self.merge
+        goal, actions = task.goal, task.actions
         self.patterns_suffice = False
         if self.use_symmetry and self._symmetries is None:
             self._symmetries = Symmetries(task)
@@ -145,10 +139,10 @@ class ReferencePlanner(ConformantPlanner):
                 why = "a projection of the task has no conformant plan"
             return PlanResult(UNSOLVABLE, stats={"expanded": 0}, message=why)
         sym = self._symmetries or None  # no swap at all: the plain search, at no cost
-        successors = self._successors
-        keys = BeliefKeys()  # g, hval, parent and the heap hold beliefs by key
-        represent = _representatives(sym, keys, max(1, REPRESENTATIVES // (4 * len(start) + 100)))
-        k0 = keys.key(start)
+        space = self.space  # g, hval, parent and the heap hold beliefs by key
+        space.begin()
+        represent = _representatives(sym, space, max(1, REPRESENTATIVES // (4 * len(start) + 100)))
+        k0 = space.key(start)
         g = {k0: 0.0}
         hval = {k0: h0}  # also of the dead-end beliefs, which are never stored in g
         parent = {k0: None}
@@ -162,8 +156,7 @@ class ReferencePlanner(ConformantPlanner):
             f, _, _, gb, kb = heapq.heappop(heap)
             if gb > g[kb]:
                 continue  # stale entry: b was reached more cheaply since
-            b = keys.belief(kb)
-            if all(holds(goal, s) for s in b):
+            if all(holds(goal, s) for s in space.belief(kb)):
                 return PlanResult(SOLVED, self._plan(parent, kb, sym), gb, {"expanded": expanded})
             expanded += 1
             self.expanded = expanded
@@ -174,30 +167,19 @@ class ReferencePlanner(ConformantPlanner):
             if lim.max_beliefs is not None and len(g) > lim.max_beliefs:
                 return PlanResult(LIMIT, stats={"expanded": expanded},
                                   message=f"belief limit ({lim.max_beliefs:,} stored)")
-            known_true, known_false = known(b, len(task.fluents))
             images = {}  # successors several actions lead to get one representative and key
-            for ai, a in enumerate(task.actions):
-                pre = a.pre
-                if len(pre) == 1:  # one conjunction: it holds in every state iff on what is known
-                    pos, neg = pre[0]
-                    if pos & ~known_true or neg & ~known_false:
-                        continue
-                elif not all(a.applicable(s) for s in b):
-                    continue
-                nb = merge(map(successors[ai], b))  # projected (interface.py)
-                if nb == b:
-                    continue  # a self-loop (uts: a travel from where no world is)
-                rep = images.get(nb)
+            for ai, raw in space.successors(kb):
+                rep = images.get(raw)
                 if rep is None:  # one belief per class of symmetric ones (symmetry.py)
-                    rep = images[nb] = represent(nb)
+                    rep = images[raw] = represent(raw)
                 nb, swaps, knb = rep  # nb None: decoded below if its bound is not known
-                ng = gb + a.cost
+                ng = gb + actions[ai].cost
                 if ng < g.get(knb, INF):
                     if deadline is not None and time.perf_counter() > deadline:
                         return PlanResult(LIMIT, stats={"expanded": expanded}, message="time limit")
                     hv = hval.get(knb)
                     if hv is None:
-                        hv = hval[knb] = self.heuristic(keys.belief(knb) if nb is None else nb)
+                        hv = hval[knb] = self.heuristic(space.belief(knb) if nb is None else nb)
                     if hv == INF:
                         continue
                     g[knb] = ng
@@ -211,12 +193,11 @@ class ReferencePlanner(ConformantPlanner):
         keeping the old choice against 37, dispose-06-01 70 against 72): both are tried
         on the start belief, then on its successors if they tie, and the larger kept.
         Whether the rule changed."""
-        task, merge, deadline = self.task, self.merge, self.h.deadline
-        other = LMCut(task, keep_ties=not self.lmcut.keep_ties)
+        deadline, space = self.h.deadline, self.space
+        other = LMCut(self.task, keep_ties=not self.lmcut.keep_ties)
         mine, theirs = (landmark_bound(lm, start, deadline) for lm in (self.lmcut, other))
-        if mine == theirs:
-            after = [merge(map(self._successors[ai], start)) for ai, a in enumerate(task.actions)
-                     if all(a.applicable(s) for s in start)]
+        if mine == theirs:  # (the successors that are the start itself would add alike)
+            after = [space.belief(k) for _, k in space.successors(space.key(start))]
             mine, theirs = (sum(landmark_bound(lm, b, deadline) for b in after) for lm in (self.lmcut, other))
         if theirs > mine:
             self.h.lmcut = self.lmcut = other

@@ -72,6 +72,10 @@ class Swap:
             by_shift[j - i] = by_shift.get(j - i, 0) | (1 << i)
         self.groups = tuple(sorted(by_shift.items()))
 
+    def pairs(self) -> list:
+        """The fluent pairs (i, j) it exchanges."""
+        return [(i, i + d) for d, m in self.groups for i in iter_bits(m)]
+
     def state(self, s: int) -> int:
         for d, m in self.groups:
             x = ((s >> d) ^ s) & m
@@ -242,8 +246,7 @@ class Symmetries:
 
     def _views_of(self, s: int, cmask: int) -> tuple:
         """For each object of the classes, in order, a hash of the sorted keys of what
-        holds of it in s (0 where nothing does). 30 bits: sums of them stay machine
-        integers, and a collision only makes the representative a worse guess."""
+        holds of it in s (0 where nothing does)."""
         by_object: dict = {}
         m = s & cmask
         while m:
@@ -251,8 +254,19 @@ class Symmetries:
             m ^= low
             for o, key in self._views[low]:
                 by_object.setdefault(o, []).append(key)
-        return tuple(hash(tuple(sorted(by_object[o]))) & 0x3FFFFFFF if o in by_object else 0
-                     for o in self._class_objects)
+        return tuple(view_hash(sorted(by_object[o])) if o in by_object else 0 for o in self._class_objects)
+
+    def greedy_tables(self) -> tuple:
+        """What the compiled greedy pass (belief_space.py) needs, in numbers: (objects of
+        the classes, per fluent [(object's position, key)], per swap its fluent pairs,
+        per class the swaps of its objects' positions i, j at i·n + j, MAX_TIES)."""
+        position = {o: k for k, o in enumerate(self._class_objects)}
+        views = [[] for _ in self.task.fluents]
+        for bit, items in self._views.items():
+            views[bit.bit_length() - 1] = [(position[o], key) for o, key in items]
+        swaps = [sw.pairs() for sw in self.swaps]
+        classes = [[self._swap_index.get((a, b), -1) for a in cls for b in cls] for cls in self._ordered]
+        return len(self._class_objects), views, swaps, classes, MAX_TIES
 
     def unfold(self, steps: list) -> tuple:
         """Map a plan found over representatives back to the real beliefs.
@@ -269,6 +283,16 @@ class Symmetries:
                 amap = self.swaps[k].action_map
                 tau = [tau[amap[x]] for x in range(n)]
         return tuple(out)
+
+
+def view_hash(keys) -> int:
+    """30 bits of a sorted list of view keys, spelt out so that the compiled greedy pass
+    computes the same; sums of them stay machine integers, and a collision only makes
+    the representative a worse guess."""
+    h = 0x2A5C3B1
+    for k in keys:
+        h = (h * 0x01000193 ^ (k + 1)) & 0x3FFFFFFF
+    return h
 
 
 def _objects(task) -> list:
