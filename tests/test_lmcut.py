@@ -143,17 +143,18 @@ def test_safe_needs_every_combination():
                                   "logistics/logistics_p-p2-3-2"])
 def test_unit_cost_packing_equals_the_general_partitioning(name):
     """With every action costing the same, the bound counts landmarks disjoint from
-    those taken before; the general cost partitioning must give the same."""
+    those taken before, compiled (LandmarkCountKernel) or in Python; the general cost
+    partitioning must give the same."""
     _, ct, ib = grounded(*cff_files(BENCH / name))
     task = ct.task
-    fast, general = LMCut(task), LMCut(task)
-    assert fast.uniform_cost == 1
+    fast, python, general = LMCut(task, compiled=True), LMCut(task, compiled=False), LMCut(task)
+    assert fast.uniform_cost == 1 and fast.counter is not None and python.counter is None
     general.uniform_cost = None
     rng = random.Random(7)
     b = frozenset(ib.states())
     seen = 0
     for _ in range(60):
-        assert landmark_bound(fast, b) == landmark_bound(general, b)
+        assert landmark_bound(fast, b) == landmark_bound(python, b) == landmark_bound(general, b)
         seen += landmark_bound(fast, b) > 0
         moves = [a for a in task.actions if all(a.applicable(s) for s in b)]
         if not moves:

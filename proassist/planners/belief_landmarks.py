@@ -26,9 +26,11 @@ def landmark_bound(lmcut: LMCut, belief, deadline=None) -> float:
                 check_deadline(deadline)
             if found[k] is None:
                 found[k] = lmcut.landmarks(s)
+    c = lmcut.uniform_cost
+    if c is not None and lmcut.counter is not None:  # the count below, compiled (lmcut.py)
+        return lmcut.counter.count(found) * c
     numbers = set().union(*found)
     order = sorted(numbers, key=lmcut.landmark_key.__getitem__)  # small ones first: the tight ones
-    c = lmcut.uniform_cost
     if c is not None:  # a landmark takes c when none of its actions is spent yet, else nothing
         masks = lmcut.landmark_mask
         spent = taken = 0

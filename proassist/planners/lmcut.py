@@ -94,9 +94,11 @@ class LMCut:
         # every action costs the same c > 0: the landmarks' cost partitioning is c per landmark
         # disjoint from those taken before (belief_landmarks.py)
         self.uniform_cost = costs.pop() if len(costs) == 1 and min(costs | {1.0}) > EPS else None
-        self.kernel = None
+        self.kernel = self.counter = None
         kernel = kernel_class("LMCutKernel", compiled)  # the same computation, compiled (kernels.py)
         if kernel is not None:
+            if self.uniform_cost is not None:  # the landmarks' count (belief_landmarks.py)
+                self.counter = kernel_class("LandmarkCountKernel", True)(len(task.actions) + 1)
             self.kernel = kernel(self.op_pre, self.op_add, self.op_action, self.action_cost,
                                  list(self.neg_of.items()), self.n, n, self.true_fluent,
                                  self.goal_fluent, keep_ties)
@@ -127,6 +129,8 @@ class LMCut:
                 mask |= 1 << a
             self.landmark_mask.append(mask)
             self.landmark_key.append(len(actions) << 32 | k)
+            if self.counter is not None:
+                self.counter.add(sorted(actions))
         return k
 
     def initial_facts(self, s: int) -> list:
