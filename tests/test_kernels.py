@@ -1,13 +1,16 @@
 """The compiled heuristics (planner/pyext) against their specification, the Python
-code of lmcut.py and hmax.py (the compiled beliefs and successors of belief_space.py:
-test_belief_space.py): on the states of random walks over bench instances from every
-family with conditional effects, negative conditions or disjunctions, LM-cut gives the
-same value and the same landmarks, in the same order, under both rules on ties, and
-h_max the same value; the reference planner finds the same optima and expands the same
-beliefs with either. pip install builds them, so a missing build fails here rather
+code of lmcut.py, hmax.py and hstar.py (the compiled beliefs and successors of
+belief_space.py: test_belief_space.py; the landmark count: test_lmcut.py): on the states
+of random walks over bench instances from every family with conditional effects,
+negative conditions or disjunctions, LM-cut gives the same value and the same landmarks,
+in the same order, under both rules on ties, h_max the same value, and h*'s exploration
+the same values, overflows and work; the reference planner finds the same optima and
+expands the same beliefs with either. pip install builds them, so a missing build fails here rather
 than being skipped."""
 
 from __future__ import annotations
+
+import time
 
 import pytest
 
@@ -15,7 +18,8 @@ from conftest import BENCH
 from helpers import cff_files, ground_texts, grounded, reachable_beliefs
 from proassist.planners import kernels
 from proassist.planners.belief_space import BeliefSpace, CompiledBeliefSpace
-from proassist.planners.hmax import INF, HMax
+from proassist.planners.hmax import INF, DeadlineReached, HMax
+from proassist.planners.hstar import HStar
 from proassist.planners.interface import Limits
 from proassist.planners.lmcut import LMCut
 from proassist.planners.reference import ReferencePlanner
@@ -70,6 +74,29 @@ def test_hmax_same_values_as_the_python_code(name):
     assert any(0 < v < INF for v in values)
 
 
+@pytest.mark.parametrize("cap, budget", [(5_000, 2_000_000), (40, 10**9)])
+@pytest.mark.parametrize("name", FAMILIES)
+def test_hstar_same_values_and_work_as_the_python_code(name, cap, budget):
+    """The compiled exploration meets the same states and spends the same work: the
+    same values, states given up on (overflows), and budget left, whether the spaces fit
+    the cap or not."""
+    task, states = walk_states(name, 150)
+    compiled, python = (HStar(task, cap, budget, compiled=c) for c in (True, False))
+    assert compiled.kernel is not None and python.kernel is None
+    assert [compiled(s) for s in states] == [python(s) for s in states]
+    assert compiled.memo == python.memo and compiled.too_large == python.too_large
+    assert (compiled.budget, compiled.overflows) == (python.budget, python.overflows)
+    assert python.memo or python.overflows  # explored, or given up on
+
+
+def test_hstar_exploration_stops_at_the_deadline():
+    task, states = walk_states("bt/bomb_b10-t10", 1)  # a space of thousands of states
+    h = HStar(task, compiled=True)
+    h.deadline = time.perf_counter() - 1
+    with pytest.raises(DeadlineReached):
+        h(states[0])
+
+
 def test_dead_end_has_no_cuts():
     task, [s] = ground_texts(
         """(define (domain d) (:predicates (p) (g)) (:action a :precondition (p) :effect (g)))""",
@@ -88,7 +115,7 @@ def test_reference_planner_the_same_with_either(name, monkeypatch):
     for pure in ("1", "0"):
         monkeypatch.setenv("PROASSIST_PURE_PYTHON", pure)
         p = ReferencePlanner(ct.task, Limits(time_s=60))
-        assert (p.lmcut.kernel is None) == (p.h.hmax.kernel is None) == (pure == "1")
+        assert (p.lmcut.kernel is None) == (p.h.hmax.kernel is None) == (p.h.kernel is None) == (pure == "1")
         assert isinstance(p.space, CompiledBeliefSpace) == (pure == "0")
         r = p.solve(frozenset(ib.states()))
         results.append((r.status, r.cost, r.stats["expanded"]))

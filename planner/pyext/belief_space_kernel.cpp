@@ -19,48 +19,22 @@
 #include <cstring>
 #include <vector>
 
-#include "kernels.hpp"
+#include "bitsets.hpp"
 
 namespace pa_kernels {
 namespace {
 
-using Word = std::uint64_t;
-using Words = std::vector<Word>;
-const std::uint32_t NONE = 0xFFFFFFFFu;
-
-struct Conj {
-    Words pos, neg;
-};
-
-struct Effect {
-    Words cond_pos, cond_neg, add, del;
-};
-
-struct Action {
-    std::vector<Conj> pre;  // a DNF: applicable where one conjunction holds in every state
-    std::vector<Effect> effects;
-};
-
-inline Word mix(Word h) {
-    h ^= h >> 33;
-    h *= 0xff51afd7ed558ccdULL;
-    h ^= h >> 33;
-    h *= 0xc4ceb9fe1a85ec53ULL;
-    return h ^ (h >> 33);
-}
-
 struct Space {
     int words = 0, nbytes = 0;
-    std::vector<Action> actions;
+    std::vector<Action> actions;  // applicable where the DNF holds in every state
     Words mask, all_true, any_true, keep;  // keep: every fluent but the merged ones
     bool merges = false;
 
-    // the states: bits, the open-addressing table over them, their Python ints
-    Words bits;
-    std::vector<std::uint32_t> table;
+    // the states numbered, and their Python ints
+    StateTable table;
+    std::uint32_t& count = table.count;
     std::vector<PyObject*> ints;  // owned; nullptr until Python needs it
     PyObject* numbers = nullptr;  // dict: Python int -> its number
-    std::uint32_t count = 0;
 
     // each (action, state)'s successor and (swap, state)'s image, keyed (action or
     // actions + swap) << 32 | state, up to memo_limit of them, then it starts again
@@ -83,20 +57,12 @@ struct Space {
 
     ~Space() { drop_states(); Py_XDECREF(numbers); }
 
-    const Word* state(std::uint32_t k) const { return bits.data() + std::size_t(k) * words; }
-
-    Word hash(const Word* s) const {
-        Word h = 0x9e3779b97f4a7c15ULL;
-        for (int w = 0; w < words; ++w) h = mix(h ^ s[w]) + w;
-        return h;
-    }
+    const Word* state(std::uint32_t k) const { return table.state(k); }
 
     void drop_states() {
         for (PyObject* o : ints) Py_XDECREF(o);
         ints.clear();
-        bits.clear();
-        table.assign(1024, NONE);
-        count = 0;
+        table.clear();
         if (numbers) PyDict_Clear(numbers);
         view_vals.clear();
         view_made.clear();
@@ -105,36 +71,11 @@ struct Space {
         memo_count = 0;
     }
 
-    void grow_table() {
-        table.assign(table.size() * 2, NONE);
-        std::size_t m = table.size() - 1;
-        for (std::uint32_t k = 0; k < count; ++k) {
-            std::size_t i = hash(state(k)) & m;
-            while (table[i] != NONE) i = (i + 1) & m;
-            table[i] = k;
-        }
-    }
-
-    // The number of state s (which must not point into bits), numbering it if new.
+    // The number of state s (which must not point into the table), numbering it if new.
     std::uint32_t intern(const Word* s) {
-        std::size_t m = table.size() - 1;
-        std::size_t i = hash(s) & m;
-        while (table[i] != NONE) {
-            if (std::memcmp(state(table[i]), s, words * sizeof(Word)) == 0) return table[i];
-            i = (i + 1) & m;
-        }
-        if (count == NONE - 1) throw std::bad_alloc();
-        bits.insert(bits.end(), s, s + words);
-        ints.push_back(nullptr);
-        table[i] = count++;
-        if (std::size_t(count) * 2 > table.size()) grow_table();
-        return count - 1;
-    }
-
-    static bool holds(const Conj& c, const Word* s, int words) {
-        for (int w = 0; w < words; ++w)
-            if ((s[w] & c.pos[w]) != c.pos[w] || (s[w] & c.neg[w])) return false;
-        return true;
+        std::uint32_t k = table.intern(s);
+        if (k == ints.size()) ints.push_back(nullptr);
+        return k;
     }
 
     // make(), which numbers a state, kept under key
@@ -176,23 +117,9 @@ struct Space {
     }
 
     std::uint32_t apply(int a, std::uint32_t k) {
-        const Word* s = state(k);
-        Words& add = scratch;
-        Words& del = scratch2;
-        std::fill(add.begin(), add.end(), 0);
-        std::fill(del.begin(), del.end(), 0);
-        for (const Effect& e : actions[a].effects) {
-            bool fires = true;
-            for (int w = 0; w < words && fires; ++w)
-                fires = (s[w] & e.cond_pos[w]) == e.cond_pos[w] && !(s[w] & e.cond_neg[w]);
-            if (!fires) continue;
-            for (int w = 0; w < words; ++w) {
-                add[w] |= e.add[w];
-                del[w] |= e.del[w];
-            }
-        }
-        for (int w = 0; w < words; ++w) add[w] = ((s[w] & ~del[w]) | add[w]) & mask[w];
-        return intern(add.data());
+        pa_kernels::apply(actions[a], state(k), words, scratch.data(), scratch2.data());
+        for (int w = 0; w < words; ++w) scratch[w] &= mask[w];
+        return intern(scratch.data());
     }
 
     void rehash_memo(std::size_t size) {
@@ -218,15 +145,8 @@ struct Space {
                 if ((c.pos[w] & ~known_true[w]) || (c.neg[w] & some_true[w])) return false;
             return true;
         }
-        for (std::uint32_t k : b) {
-            bool any = false;
-            for (const Conj& c : act.pre)
-                if (holds(c, state(k), words)) {
-                    any = true;
-                    break;
-                }
-            if (!any) return false;
-        }
+        for (std::uint32_t k : b)
+            if (!holds(act.pre, state(k), words)) return false;
         return true;
     }
 
@@ -390,15 +310,7 @@ struct Space {
             return true;
         }
         if (PyErr_Occurred()) return false;
-        if (!PyLong_Check(x)) {
-            PyErr_SetString(PyExc_TypeError, "a state is an int");
-            return false;
-        }
-        PyObject* raw = PyObject_CallMethod(x, "to_bytes", "ns", Py_ssize_t(nbytes), "little");
-        if (!raw) return false;
-        std::fill(scratch.begin(), scratch.end(), 0);
-        std::memcpy(scratch.data(), PyBytes_AS_STRING(raw), nbytes);
-        Py_DECREF(raw);
+        if (!int_to_words(x, scratch.data(), words, nbytes)) return false;
         k = intern(scratch.data());
         return remember(k, x);
     }
@@ -420,9 +332,7 @@ struct Space {
     // The Python int of state k (new reference), made from its bits if not yet at hand.
     PyObject* py_state(std::uint32_t k) {
         if (!ints[k]) {
-            PyObject* x = PyObject_CallMethod(reinterpret_cast<PyObject*>(&PyLong_Type), "from_bytes", "y#s",
-                                              reinterpret_cast<const char*>(state(k)), Py_ssize_t(nbytes),
-                                              "little");
+            PyObject* x = words_to_int(state(k), nbytes);
             if (!x) return nullptr;
             bool ok = remember(k, x);
             Py_DECREF(x);
@@ -433,24 +343,10 @@ struct Space {
     }
 };
 
-// little-endian bytes of at most nbytes into words
-bool read_words(PyObject* x, Words& out, int words, int nbytes) {
-    char* raw;
-    Py_ssize_t len;
-    if (PyBytes_AsStringAndSize(x, &raw, &len) < 0) return false;
-    if (len > nbytes) {
-        PyErr_SetString(PyExc_ValueError, "a mask longer than a state");
-        return false;
-    }
-    out.assign(words, 0);
-    std::memcpy(out.data(), raw, len);
-    return true;
-}
-
 bool fill(Space* sp, int nbytes, PyObject* actions, PyObject* mask, PyObject* all_true, PyObject* any_true,
           Py_ssize_t memo_limit) {
     sp->nbytes = nbytes;
-    sp->words = std::max(1, (nbytes + 7) / 8);
+    sp->words = sp->table.words = std::max(1, (nbytes + 7) / 8);
     int W = sp->words;
     auto words = [&](PyObject* x, Words& out) { return read_words(x, out, W, nbytes); };
     if (!words(mask, sp->mask) || !words(all_true, sp->all_true) || !words(any_true, sp->any_true)) return false;
@@ -461,17 +357,7 @@ bool fill(Space* sp, int nbytes, PyObject* actions, PyObject* mask, PyObject* al
     }
     bool ok = read_seq(actions, sp->actions, "actions", [&](PyObject* item, Action& act) {
         PyObject *pre, *effects;
-        if (!PyArg_ParseTuple(item, "OO", &pre, &effects)) return false;
-        return read_seq(pre, act.pre, "pre",
-                        [&](PyObject* c, Conj& conj) {
-                            PyObject *p, *n;
-                            return PyArg_ParseTuple(c, "OO", &p, &n) && words(p, conj.pos) && words(n, conj.neg);
-                        }) &&
-               read_seq(effects, act.effects, "effects", [&](PyObject* e, Effect& eff) {
-                   PyObject *cp, *cn, *ad, *de;
-                   return PyArg_ParseTuple(e, "OOOO", &cp, &cn, &ad, &de) && words(cp, eff.cond_pos) &&
-                          words(cn, eff.cond_neg) && words(ad, eff.add) && words(de, eff.del);
-               });
+        return PyArg_ParseTuple(item, "OO", &pre, &effects) && read_action(pre, effects, act, W, nbytes);
     });
     if (!ok) return false;
     sp->numbers = PyDict_New();

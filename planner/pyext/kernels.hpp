@@ -141,5 +141,6 @@ bool add_lmcut_type(PyObject* module);
 bool add_hmax_type(PyObject* module);
 bool add_belief_space_type(PyObject* module);
 bool add_landmark_count_type(PyObject* module);
+bool add_hstar_type(PyObject* module);
 
 }  // namespace pa_kernels

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from ..belief.update import known
 from .belief_keys import BeliefKeys
-from .kernels import kernel_class
+from .kernels import kernel_class, raw, task_bytes
 from .memo import StateMemo
 
 # successors of states kept, shared out over the actions (a few hundred MB at most)
@@ -83,15 +83,9 @@ class CompiledBeliefSpace:
     """BeliefSpace's methods, computed by BeliefSpaceKernel."""
 
     def __init__(self, kernel_type, task, mask: int, merge):
-        n = (len(task.fluents) + 7) // 8
-
-        def raw(x: int) -> bytes:
-            return x.to_bytes(n, "little")
-
-        actions = [([(raw(p), raw(q)) for p, q in a.pre],
-                    [(raw(e.cond_pos), raw(e.cond_neg), raw(e.add), raw(e.delete)) for e in a.effects])
-                   for a in task.actions]
-        self.kernel = kernel_type(n, actions, raw(mask), raw(merge.all_true), raw(merge.any_true), SUCCESSORS)
+        n, actions = task_bytes(task)
+        self.kernel = kernel_type(n, actions, raw(mask, n), raw(merge.all_true, n), raw(merge.any_true, n),
+                                  SUCCESSORS)
         self.key, self.belief = self.kernel.key, self.kernel.belief
         self.successors, self.size = self.kernel.successors, self.kernel.size
         self._symmetries = None  # whose tables the kernel has

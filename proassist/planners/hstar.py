@@ -11,15 +11,19 @@ MAX_OVERFLOWS explorations have overflowed, the larger of h_max and LM-cut stand
 (both admissible; neither dominates the other here, see lmcut.py). The budget keeps
 the cost of h* bounded on tasks whose every state overflows the cap (bomb, uts,
 grid), where exploring from each state in turn used to eat the whole time limit
-before A* expanded anything.
+before A* expanded anything. The exploration is also compiled (HStarKernel,
+kernels.py), with the same states met and the same work: bt/bomb_b10-t10 spent 78% of
+57.8 s in it before its first expansion (py-spy, 2026-12-17).
 """
 
 from __future__ import annotations
 
 import heapq
+import time
 
 from ..ground.task import Task, holds
-from .hmax import INF, HMax, check_deadline, max_over
+from .hmax import INF, DeadlineReached, HMax, check_deadline, max_over
+from .kernels import kernel_class, raw, task_bytes
 from .lmcut import LMCut
 
 DEFAULT_CAP = 50_000
@@ -52,7 +56,8 @@ def costs_to_go(seeds: list, preds: dict) -> dict:
 class HStar:
     deadline = None  # perf_counter() time after which a computation raises DeadlineReached
 
-    def __init__(self, task: Task, cap: int = DEFAULT_CAP, budget: int = DEFAULT_BUDGET):
+    def __init__(self, task: Task, cap: int = DEFAULT_CAP, budget: int = DEFAULT_BUDGET,
+                 compiled: bool | None = None):
         self.task = task
         self.cap = cap
         self.budget = budget  # work all explorations may still do (see above)
@@ -61,12 +66,18 @@ class HStar:
         # so that max_over finds a belief's values in one pass once all are known
         # (logistics_p-p4-3-3: 2·10^6 fallbacks recomputed from their parts in 150 s)
         self.values: dict = {}
-        self.hmax = HMax(task)
-        self.lmcut = LMCut(task)
+        self.hmax = HMax(task, compiled=compiled)
+        self.lmcut = LMCut(task, compiled=compiled)
         self.too_large: set = set()
         self.overflows = 0
         # one-term preconditions tested inline: the exploration's inner loop
         self._tests = [(*a.pre[0], None, a) if len(a.pre) == 1 else (0, 0, a.pre, a) for a in task.actions]
+        self.kernel = None
+        kernel = kernel_class("HStarKernel", compiled)  # the same exploration, compiled (kernels.py)
+        if kernel is not None:
+            self._nbytes, actions = task_bytes(task)
+            self.kernel = kernel(self._nbytes, actions, [a.cost for a in task.actions],
+                                 [(raw(p, self._nbytes), raw(q, self._nbytes)) for p, q in task.goal])
 
     def __call__(self, s: int) -> float:
         v = self.values.get(s)
@@ -85,7 +96,11 @@ class HStar:
     def _explore(self, s0: int) -> float:
         if self.fallback(s0) == INF:
             self.memo[s0] = INF
+            if self.kernel is not None:
+                self.kernel.know(raw(s0, self._nbytes), INF)
             return INF
+        if self.kernel is not None:
+            return self._explore_compiled(s0)
         tests = self._tests
         preds: dict = {s0: []}  # state -> [(predecessor, cost)]
         frontier = [s0]
@@ -126,6 +141,23 @@ class HStar:
         memo, values = self.memo, self.values
         for s in preds:
             values[s] = memo.setdefault(s, dist.get(s, INF))  # exact now: a fallback kept before is replaced
+        return memo[s0]
+
+    def _explore_compiled(self, s0: int) -> float:
+        """_explore's steps, the same states met and the same work, in HStarKernel."""
+        seconds = -1.0 if self.deadline is None else max(0.0, self.deadline - time.perf_counter())
+        outcome, work, *met = self.kernel.explore(raw(s0, self._nbytes), self.cap, self.budget, seconds)
+        if outcome == "deadline":
+            raise DeadlineReached
+        if outcome == "overflow":
+            self.too_large.update(met[0])
+            self.overflows += 1
+            self.budget = 0 if self.overflows >= MAX_OVERFLOWS else self.budget - work
+            return self.fallback(s0)
+        self.budget -= work
+        memo, values = self.memo, self.values
+        for s, v in zip(*met):
+            values[s] = memo.setdefault(s, v)
         return memo[s0]
 
     def belief(self, belief) -> float:
