@@ -18,7 +18,7 @@ if(DEFINED SKBUILD_PLATLIB_DIR)
   find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
   Python_add_library(_kernels MODULE WITH_SOABI planner/pyext/kernels_module.cpp
     planner/pyext/lmcut_kernel.cpp planner/pyext/hmax_kernel.cpp planner/pyext/belief_space_kernel.cpp
-    planner/pyext/landmark_count_kernel.cpp planner/pyext/hstar_kernel.cpp)
+    planner/pyext/landmark_count_kernel.cpp planner/pyext/hstar_kernel.cpp planner/src/states.cpp)
   target_compile_features(_kernels PRIVATE cxx_std_17)
   # (the C API's static type and module objects are filled in field by field)
   target_compile_options(_kernels PRIVATE -Wall -Wextra -Wno-missing-field-initializers)

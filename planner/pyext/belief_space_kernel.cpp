@@ -31,8 +31,7 @@ struct Space {
     bool merges = false;
 
     // the states numbered, and their Python ints
-    StateTable table;
-    std::uint32_t& count = table.count;
+    StateStore table{1};
     std::vector<PyObject*> ints;  // owned; nullptr until Python needs it
     PyObject* numbers = nullptr;  // dict: Python int -> its number
 
@@ -52,17 +51,18 @@ struct Space {
     std::vector<char> view_made;
     std::vector<Ints> by_object;
 
-    Words scratch, scratch2;
+    Words scratch;
     std::vector<std::uint32_t> nums, succ;
 
     ~Space() { drop_states(); Py_XDECREF(numbers); }
 
-    const Word* state(std::uint32_t k) const { return table.state(k); }
+    const Word* state(std::uint32_t k) const { return table.get(int(k)); }
+    std::uint32_t count() const { return std::uint32_t(table.size()); }
 
     void drop_states() {
         for (PyObject* o : ints) Py_XDECREF(o);
         ints.clear();
-        table.clear();
+        table = StateStore(words);
         if (numbers) PyDict_Clear(numbers);
         view_vals.clear();
         view_made.clear();
@@ -73,7 +73,7 @@ struct Space {
 
     // The number of state s (which must not point into the table), numbering it if new.
     std::uint32_t intern(const Word* s) {
-        std::uint32_t k = table.intern(s);
+        std::uint32_t k = std::uint32_t(table.intern(s));
         if (k == ints.size()) ints.push_back(nullptr);
         return k;
     }
@@ -117,7 +117,7 @@ struct Space {
     }
 
     std::uint32_t apply(int a, std::uint32_t k) {
-        pa_kernels::apply(actions[a], state(k), words, scratch.data(), scratch2.data());
+        pa::apply_action(actions[a], state(k), scratch.data(), words);
         for (int w = 0; w < words; ++w) scratch[w] &= mask[w];
         return intern(scratch.data());
     }
@@ -140,13 +140,13 @@ struct Space {
     bool applicable(const Action& act, const std::vector<std::uint32_t>& b, const Words& known_true,
                     const Words& some_true) const {
         if (act.pre.size() == 1) {  // one conjunction: it holds in every state iff on what is known
-            const Conj& c = act.pre[0];
+            const Term& c = act.pre[0];
             for (int w = 0; w < words; ++w)
                 if ((c.pos[w] & ~known_true[w]) || (c.neg[w] & some_true[w])) return false;
             return true;
         }
         for (std::uint32_t k : b)
-            if (!holds(act.pre, state(k), words)) return false;
+            if (!pa::dnf_holds(act.pre, state(k), words)) return false;
         return true;
     }
 
@@ -216,9 +216,9 @@ struct Space {
     // For each object of the classes, view_hash (symmetry.py) of the sorted keys of what
     // holds of it in state k, 0 where nothing does.
     const std::int64_t* views_of(std::uint32_t k) {
-        if (view_made.size() < count) {
-            view_made.resize(count, 0);
-            view_vals.resize(std::size_t(count) * objects, 0);
+        if (view_made.size() < count()) {
+            view_made.resize(count(), 0);
+            view_vals.resize(std::size_t(count()) * objects, 0);
         }
         std::int64_t* out = view_vals.data() + std::size_t(k) * objects;
         if (view_made[k]) return out;
@@ -346,7 +346,7 @@ struct Space {
 bool fill(Space* sp, int nbytes, PyObject* actions, PyObject* mask, PyObject* all_true, PyObject* any_true,
           Py_ssize_t memo_limit) {
     sp->nbytes = nbytes;
-    sp->words = sp->table.words = std::max(1, (nbytes + 7) / 8);
+    sp->words = std::max(1, (nbytes + 7) / 8);
     int W = sp->words;
     auto words = [&](PyObject* x, Words& out) { return read_words(x, out, W, nbytes); };
     if (!words(mask, sp->mask) || !words(all_true, sp->all_true) || !words(any_true, sp->any_true)) return false;
@@ -355,16 +355,11 @@ bool fill(Space* sp, int nbytes, PyObject* actions, PyObject* mask, PyObject* al
         sp->keep[w] = ~(sp->all_true[w] | sp->any_true[w]);
         sp->merges = sp->merges || sp->all_true[w] || sp->any_true[w];
     }
-    bool ok = read_seq(actions, sp->actions, "actions", [&](PyObject* item, Action& act) {
-        PyObject *pre, *effects;
-        return PyArg_ParseTuple(item, "OO", &pre, &effects) && read_action(pre, effects, act, W, nbytes);
-    });
-    if (!ok) return false;
+    if (!read_actions(actions, sp->actions, W, nbytes)) return false;
     sp->numbers = PyDict_New();
     if (!sp->numbers) return false;
     sp->memo_limit = std::size_t(std::max<Py_ssize_t>(1, memo_limit));
     sp->scratch.assign(W, 0);
-    sp->scratch2.assign(W, 0);
     sp->drop_states();
     return true;
 }
@@ -382,12 +377,6 @@ int space_init(PyObject* self, PyObject* args, PyObject*) {
                                                                  memo_limit); });
 }
 
-Space* space_of(PyObject* self) {
-    Space* sp = reinterpret_cast<Holder<Space>*>(self)->kernel;
-    if (!sp) PyErr_SetString(PyExc_RuntimeError, "kernel not initialised");
-    return sp;
-}
-
 // a key's numbers, checked against the states numbered
 bool read_key(Space* sp, PyObject* key, std::vector<std::uint32_t>& out) {
     char* raw;
@@ -400,7 +389,7 @@ bool read_key(Space* sp, PyObject* key, std::vector<std::uint32_t>& out) {
     out.resize(len / sizeof(std::uint32_t));
     std::memcpy(out.data(), raw, len);
     for (std::uint32_t k : out)
-        if (k >= sp->count) {
+        if (k >= sp->count()) {
             PyErr_SetString(PyExc_ValueError, "a belief key of states not numbered here");
             return false;
         }
@@ -413,7 +402,7 @@ PyObject* key_bytes(const std::vector<std::uint32_t>& nums) {
 }
 
 PyObject* space_key(PyObject* self, PyObject* belief) {
-    Space* sp = space_of(self);
+    Space* sp = kernel_of<Space>(self);
     if (!sp) return nullptr;
     PyObject* it = PyObject_GetIter(belief);
     if (!it) return nullptr;
@@ -436,7 +425,7 @@ PyObject* space_key(PyObject* self, PyObject* belief) {
 }
 
 PyObject* space_belief(PyObject* self, PyObject* key) {
-    Space* sp = space_of(self);
+    Space* sp = kernel_of<Space>(self);
     std::vector<std::uint32_t> nums;
     if (!sp || !read_key(sp, key, nums)) return nullptr;
     PyObject* out = PyFrozenSet_New(nullptr);
@@ -454,7 +443,7 @@ PyObject* space_belief(PyObject* self, PyObject* key) {
 }
 
 PyObject* space_successors(PyObject* self, PyObject* key) {
-    Space* sp = space_of(self);
+    Space* sp = kernel_of<Space>(self);
     std::vector<std::uint32_t> b;
     if (!sp || !guarded([&] { return read_key(sp, key, b); })) return nullptr;
     PyObject* out = PyList_New(0);
@@ -475,7 +464,7 @@ bool read_pairs(PyObject* seq, std::vector<Space::Pairs>& out, const char* what)
 }
 
 PyObject* space_set_symmetries(PyObject* self, PyObject* args) {
-    Space* sp = space_of(self);
+    Space* sp = kernel_of<Space>(self);
     int objects, max_ties;
     PyObject *views, *swaps, *classes;
     if (!sp || !PyArg_ParseTuple(args, "iOOOi", &objects, &views, &swaps, &classes, &max_ties)) return nullptr;
@@ -514,7 +503,7 @@ PyObject* space_set_symmetries(PyObject* self, PyObject* args) {
 }
 
 PyObject* space_greedy(PyObject* self, PyObject* key) {
-    Space* sp = space_of(self);
+    Space* sp = kernel_of<Space>(self);
     std::vector<std::uint32_t> b, rep;
     Ints applied;
     if (!sp || !guarded([&] {
@@ -542,11 +531,11 @@ PyObject* space_greedy(PyObject* self, PyObject* key) {
 }
 
 PyObject* space_begin(PyObject* self, PyObject* arg) {
-    Space* sp = space_of(self);
+    Space* sp = kernel_of<Space>(self);
     if (!sp) return nullptr;
     Py_ssize_t limit = PyLong_AsSsize_t(arg);
     if (limit == -1 && PyErr_Occurred()) return nullptr;
-    if (Py_ssize_t(sp->count) > limit && !guarded([&] {
+    if (Py_ssize_t(sp->count()) > limit && !guarded([&] {
             sp->drop_states();
             return true;
         }))
@@ -555,8 +544,8 @@ PyObject* space_begin(PyObject* self, PyObject* arg) {
 }
 
 PyObject* space_size(PyObject* self, PyObject*) {
-    Space* sp = space_of(self);
-    return sp ? PyLong_FromUnsignedLong(sp->count) : nullptr;
+    Space* sp = kernel_of<Space>(self);
+    return sp ? PyLong_FromUnsignedLong(sp->count()) : nullptr;
 }
 
 PyMethodDef space_methods[] = {

@@ -25,66 +25,65 @@ struct Explorer {
     int words = 1, nbytes = 0;
     std::vector<Action> actions;
     std::vector<double> costs;
-    std::vector<Conj> goal;  // a DNF
-    StateTable known;  // states whose h* is settled, and their values
+    std::vector<Term> goal;  // a DNF
+    StateStore known{1};  // states whose h* is settled, and their values
     std::vector<double> known_value;
 
     // one exploration's states and their predecessors
-    StateTable met;
-    std::vector<std::vector<std::pair<std::uint32_t, double>>> preds;
-    Words cur, next, del;
+    StateStore met{1};
+    std::vector<std::vector<std::pair<int, double>>> preds;
+    Words cur, next;
 
     void settle(const Word* s, double v) {
-        std::uint32_t k = known.intern(s);
-        if (k == known_value.size()) known_value.push_back(v);  // (kept where already known)
+        if (std::size_t(known.intern(s)) == known_value.size()) known_value.push_back(v);  // (else kept)
     }
 
     enum Outcome { DONE, OVERFLOW, DEADLINE };
 
     Outcome explore(const Word* s0, std::size_t cap, long long budget, double seconds, long long& work) {
         auto start = std::chrono::steady_clock::now();
-        met.clear();
+        met = StateStore(words);
         preds.clear();
         met.intern(s0);
         preds.emplace_back();
-        std::vector<std::uint32_t> frontier{0}, nxt;
+        std::vector<int> frontier{0}, nxt;
         long long explored = 0;
         work = 0;
         while (!frontier.empty()) {
             nxt.clear();
-            for (std::uint32_t k : frontier) {
+            for (int k : frontier) {
                 if (!(++explored & 255) && seconds >= 0 &&
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > seconds)
                     return DEADLINE;
-                const Word* s = met.state(k);
-                if (known.find(s) != NONE) continue;  // already known: no need to look beyond it
+                const Word* s = met.get(k);
+                if (known.find(s) >= 0) continue;  // already known: no need to look beyond it
                 work += static_cast<long long>(actions.size());
                 std::copy(s, s + words, cur.begin());  // (met grows below)
                 for (std::size_t a = 0; a < actions.size(); ++a) {
-                    if (!holds(actions[a].pre, cur.data(), words)) continue;
+                    if (!pa::dnf_holds(actions[a].pre, cur.data(), words)) continue;
                     work += 4;
-                    apply(actions[a], cur.data(), words, next.data(), del.data());
-                    std::uint32_t before = met.count, t = met.intern(next.data());
+                    pa::apply_action(actions[a], cur.data(), next.data(), words);
+                    int before = met.size(), t = met.intern(next.data());
                     if (t == before) {
                         preds.emplace_back();
                         nxt.push_back(t);
                     }
                     preds[t].emplace_back(k, costs[a]);
                 }
-                if (met.count > cap || work > budget) return OVERFLOW;
+                if (std::size_t(met.size()) > cap || work > budget) return OVERFLOW;
             }
             frontier.swap(nxt);
         }
-        std::vector<double> dist(met.count, INF);
-        std::vector<char> done(met.count, 0);
-        using Entry = std::pair<double, std::uint32_t>;
+        std::vector<double> dist(met.size(), INF);
+        std::vector<char> done(met.size(), 0);
+        using Entry = std::pair<double, int>;
         std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-        for (std::uint32_t k = 0; k < met.count; ++k) {
-            const Word* s = met.state(k);
-            std::uint32_t j = known.find(s);
-            if (holds(goal, s, words))
+        for (int k = 0; k < met.size(); ++k) {
+            const Word* s = met.get(k);
+            int j = known.find(s);
+            if (pa::dnf_holds(goal, s, words))
                 heap.emplace(0.0, k);
-            else if (j != NONE)
+            else if (j >= 0)
                 heap.emplace(known_value[j], k);
         }
         while (!heap.empty()) {
@@ -96,30 +95,25 @@ struct Explorer {
             for (auto [p, c] : preds[k])
                 if (!done[p]) heap.emplace(d + c, p);
         }
-        for (std::uint32_t k = 0; k < met.count; ++k) {
-            std::copy(met.state(k), met.state(k) + words, cur.begin());
-            settle(cur.data(), dist[k]);
-        }
+        for (int k = 0; k < met.size(); ++k) settle(met.get(k), dist[k]);  // (known is another store)
         return DONE;
     }
 };
 
 bool fill(Explorer* ex, int nbytes, PyObject* actions, PyObject* costs, PyObject* goal) {
     ex->nbytes = nbytes;
-    ex->words = ex->known.words = ex->met.words = std::max(1, (nbytes + 7) / 8);
+    ex->words = std::max(1, (nbytes + 7) / 8);
     int W = ex->words;
-    bool ok = read_seq(actions, ex->actions, "actions", [&](PyObject* item, Action& act) {
-        PyObject *pre, *effects;
-        return PyArg_ParseTuple(item, "OO", &pre, &effects) && read_action(pre, effects, act, W, nbytes);
-    });
-    if (!ok || !read_doubles(costs, ex->costs, "costs") || !read_dnf(goal, ex->goal, W, nbytes)) return false;
+    ex->known = StateStore(W);
+    if (!read_actions(actions, ex->actions, W, nbytes) || !read_doubles(costs, ex->costs, "costs") ||
+        !read_dnf(goal, ex->goal, W, nbytes))
+        return false;
     if (ex->costs.size() != ex->actions.size()) {
         PyErr_SetString(PyExc_ValueError, "a cost per action");
         return false;
     }
     ex->cur.assign(W, 0);
     ex->next.assign(W, 0);
-    ex->del.assign(W, 0);
     return true;
 }
 
@@ -134,16 +128,10 @@ int hstar_init(PyObject* self, PyObject* args, PyObject*) {
     return holder_init<Explorer>(self, [&](Explorer* ex) { return fill(ex, nbytes, actions, costs, goal); });
 }
 
-Explorer* explorer_of(PyObject* self) {
-    Explorer* ex = reinterpret_cast<Holder<Explorer>*>(self)->kernel;
-    if (!ex) PyErr_SetString(PyExc_RuntimeError, "kernel not initialised");
-    return ex;
-}
-
 // The met states as Python ints (and their values where values is set): a new list, or
 // nullptr with a Python error set.
 PyObject* met_states(Explorer* ex, PyObject** values) {
-    Py_ssize_t n = ex->met.count;
+    Py_ssize_t n = ex->met.size();
     PyObject* states = PyList_New(n);
     if (!states) return nullptr;
     if (values && !(*values = PyList_New(n))) {
@@ -151,10 +139,10 @@ PyObject* met_states(Explorer* ex, PyObject** values) {
         return nullptr;
     }
     for (Py_ssize_t k = 0; k < n; ++k) {
-        PyObject* x = words_to_int(ex->met.state(std::uint32_t(k)), ex->nbytes);
+        PyObject* x = words_to_int(ex->met.get(int(k)), ex->nbytes);
         PyObject* v = nullptr;
         if (x && values) {
-            v = PyFloat_FromDouble(ex->known_value[ex->known.find(ex->met.state(std::uint32_t(k)))]);
+            v = PyFloat_FromDouble(ex->known_value[ex->known.find(ex->met.get(int(k)))]);
         }
         if (!x || (values && !v)) {
             Py_XDECREF(x);
@@ -169,7 +157,7 @@ PyObject* met_states(Explorer* ex, PyObject** values) {
 }
 
 PyObject* hstar_explore(PyObject* self, PyObject* args) {
-    Explorer* ex = explorer_of(self);
+    Explorer* ex = kernel_of<Explorer>(self);
     PyObject* raw;
     Py_ssize_t cap;
     long long budget;
@@ -193,7 +181,7 @@ PyObject* hstar_explore(PyObject* self, PyObject* args) {
 }
 
 PyObject* hstar_know(PyObject* self, PyObject* args) {
-    Explorer* ex = explorer_of(self);
+    Explorer* ex = kernel_of<Explorer>(self);
     PyObject* raw;
     double v;
     if (!ex || !PyArg_ParseTuple(args, "Od", &raw, &v)) return nullptr;

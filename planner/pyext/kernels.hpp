@@ -100,15 +100,20 @@ void holder_dealloc(PyObject* self) {
     Py_TYPE(self)->tp_free(self);
 }
 
+// The holder's kernel, or nullptr with a Python error set.
+template <class T>
+T* kernel_of(PyObject* self) {
+    T* kernel = reinterpret_cast<Holder<T>*>(self)->kernel;
+    if (!kernel) PyErr_SetString(PyExc_RuntimeError, "kernel not initialised");
+    return kernel;
+}
+
 // The start of compute(state): the holder's kernel and the state's bytes, or nullptr with
 // a Python error set.
 template <class T>
 T* holder_kernel(PyObject* self, PyObject* arg, const unsigned char*& data, Py_ssize_t& len) {
-    T* kernel = reinterpret_cast<Holder<T>*>(self)->kernel;
-    if (!kernel) {
-        PyErr_SetString(PyExc_RuntimeError, "kernel not initialised");
-        return nullptr;
-    }
+    T* kernel = kernel_of<T>(self);
+    if (!kernel) return nullptr;
     char* raw;
     if (PyBytes_AsStringAndSize(arg, &raw, &len) < 0) return nullptr;
     data = reinterpret_cast<const unsigned char*>(raw);

@@ -87,14 +87,8 @@ int count_init(PyObject* self, PyObject* args, PyObject*) {
     });
 }
 
-Landmarks* landmarks_of(PyObject* self) {
-    Landmarks* lm = reinterpret_cast<Holder<Landmarks>*>(self)->kernel;
-    if (!lm) PyErr_SetString(PyExc_RuntimeError, "kernel not initialised");
-    return lm;
-}
-
 PyObject* count_add(PyObject* self, PyObject* arg) {
-    Landmarks* lm = landmarks_of(self);
+    Landmarks* lm = kernel_of<Landmarks>(self);
     Ints acts;
     if (!lm || !guarded([&] { return read_ints(arg, acts, "actions"); })) return nullptr;
     for (int a : acts)
@@ -112,7 +106,7 @@ PyObject* count_add(PyObject* self, PyObject* arg) {
 }
 
 PyObject* count_count(PyObject* self, PyObject* arg) {
-    Landmarks* lm = landmarks_of(self);
+    Landmarks* lm = kernel_of<Landmarks>(self);
     Py_ssize_t taken = -1;
     if (!lm || !guarded([&] { return (taken = lm->count(arg)) >= 0; })) return nullptr;
     return PyLong_FromSsize_t(taken);

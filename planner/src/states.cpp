@@ -30,6 +30,16 @@ int StateStore::intern(const Word* s) {
     }
 }
 
+int StateStore::find(const Word* s) const {
+    uint64_t h = hash(s, W_);
+    size_t mask = slots_.size() - 1;
+    for (size_t i = h & mask; slots_[i] >= 0; i = (i + 1) & mask) {
+        int id = slots_[i];
+        if (hashes_[id] == h && std::memcmp(get(id), s, W_ * sizeof(Word)) == 0) return id;
+    }
+    return -1;
+}
+
 void StateStore::grow() {
     slots_.assign(slots_.size() * 2, -1);
     size_t mask = slots_.size() - 1;

@@ -14,8 +14,10 @@ public:
     int W() const { return W_; }
     int size() const { return static_cast<int>(hashes_.size()); }
     const Word* get(int id) const { return pool_.data() + static_cast<size_t>(id) * W_; }
-    // Id of the state s (inserted if new).
+    // Id of the state s (inserted if new; s may not point into the store).
     int intern(const Word* s);
+    // Id of the state s, or -1.
+    int find(const Word* s) const;
     size_t bytes() const { return pool_.capacity() * sizeof(Word) + slots_.capacity() * sizeof(int); }
 
 private:
