@@ -29,7 +29,7 @@ def kernel_class(name: str, compiled: bool | None):
     if not compiled:
         return None
     if _kernels is None:
-        raise RuntimeError("the compiled heuristics were not built (pip install . builds them)")
+        raise RuntimeError("the compiled kernels were not built (pip install . builds them)")
     return getattr(_kernels, name)
 
 

@@ -28,8 +28,8 @@ import time
 
 from ..ground.task import holds
 from .belief_landmarks import landmark_bound
-from .belief_space import belief_space
 from .belief_pdb import PatternBound
+from .belief_space import belief_space
 from .hmax import INF, DeadlineReached, HMax
 from .hstar import HStar
 from .interface import LIMIT, SOLVED, UNSOLVABLE, ConformantPlanner, Limits, PlanResult
