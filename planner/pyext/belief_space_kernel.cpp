@@ -24,6 +24,12 @@
 namespace pa_kernels {
 namespace {
 
+// a belief's key: its states' numbers, packed
+PyObject* key_bytes(const std::vector<std::uint32_t>& nums) {
+    return PyBytes_FromStringAndSize(reinterpret_cast<const char*>(nums.data()),
+                                     Py_ssize_t(nums.size() * sizeof(std::uint32_t)));
+}
+
 struct Space {
     int words = 0, nbytes = 0;
     std::vector<Action> actions;  // applicable where the DNF holds in every state
@@ -47,6 +53,7 @@ struct Space {
     std::vector<Pairs> views;  // per fluent: (object's position, key)
     std::vector<Pairs> swaps;  // per swap: the fluents it exchanges
     std::vector<Ints> classes;  // per class of n objects: the swap of positions i, j at i·n + j
+    Ints class_size;            // n per class
     std::vector<std::int64_t> view_vals;  // per state and object, once made
     std::vector<char> view_made;
     std::vector<Ints> by_object;
@@ -203,8 +210,7 @@ struct Space {
             std::sort(succ.begin(), succ.end());
             succ.erase(std::unique(succ.begin(), succ.end()), succ.end());
             if (succ == b) continue;  // a self-loop (uts: a travel from where no world is)
-            PyObject* item = Py_BuildValue("(ny#)", Py_ssize_t(a), reinterpret_cast<const char*>(succ.data()),
-                                           Py_ssize_t(succ.size() * sizeof(std::uint32_t)));
+            PyObject* item = Py_BuildValue("(nN)", Py_ssize_t(a), key_bytes(succ));
             if (!item) return false;
             int bad = PyList_Append(out, item);
             Py_DECREF(item);
@@ -262,9 +268,9 @@ struct Space {
         std::vector<std::uint32_t> st = b;
         Ints ties;
         int start = 0;
-        for (const Ints& swap_of : classes) {
-            int n = 0;
-            while (n * n < int(swap_of.size())) ++n;
+        for (std::size_t c = 0; c < classes.size(); ++c) {
+            const Ints& swap_of = classes[c];
+            int n = class_size[c];
             std::int64_t* keys = invariants.data() + start;  // follows the objects as they are swapped
             start += n;
             for (int i = 0; i + 1 < n; ++i) {
@@ -396,11 +402,6 @@ bool read_key(Space* sp, PyObject* key, std::vector<std::uint32_t>& out) {
     return true;
 }
 
-PyObject* key_bytes(const std::vector<std::uint32_t>& nums) {
-    return PyBytes_FromStringAndSize(reinterpret_cast<const char*>(nums.data()),
-                                     Py_ssize_t(nums.size() * sizeof(std::uint32_t)));
-}
-
 PyObject* space_key(PyObject* self, PyObject* belief) {
     Space* sp = kernel_of<Space>(self);
     if (!sp) return nullptr;
@@ -479,10 +480,12 @@ PyObject* space_set_symmetries(PyObject* self, PyObject* args) {
         for (auto& sw : sp->swaps)
             for (auto [i, j] : sw) fits = fits && 0 <= i && i < nfluents && 0 <= j && j < nfluents;
         int total = 0;
+        sp->class_size.clear();
         for (const Ints& c : sp->classes) {
             int n = 0;
             while (n * n < int(c.size())) ++n;
             fits = fits && n * n == int(c.size());
+            sp->class_size.push_back(n);
             total += n;
             for (int i = 0; i < n && fits; ++i)
                 for (int j = 0; j < n; ++j)

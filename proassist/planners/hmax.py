@@ -15,7 +15,7 @@ import heapq
 import time
 
 from ..ground.task import Task, iter_bits
-from .kernels import kernel_class
+from .kernels import kernel_class, raw
 
 INF = float("inf")
 
@@ -77,7 +77,7 @@ class HMax:
         v = self.memo.get(s)
         if v is None:
             v = self.memo[s] = (self._compute(s) if self.kernel is None
-                                else self.kernel.compute(s.to_bytes(self._nbytes, "little")))
+                                else self.kernel.compute(raw(s, self._nbytes)))
         return v
 
     def _compute(self, s: int) -> float:

@@ -125,12 +125,8 @@ class HStar:
                             nxt.append(t)
                         preds[t].append((s, a.cost))
                 if len(preds) > self.cap or work > self.budget:
-                    self.too_large.update(preds)  # its neighbours would be as large: skip them too
-                    self.overflows += 1
-                    self.budget = 0 if self.overflows >= MAX_OVERFLOWS else self.budget - work
-                    return self.fallback(s0)
+                    return self._overflowed(s0, preds, work)
             frontier = nxt
-        self.budget -= work
         goal = self.task.goal
         seeds = []
         for s in preds:
@@ -138,9 +134,20 @@ class HStar:
             if d0 is not None:
                 seeds.append((d0, s))
         dist = costs_to_go(seeds, preds)
+        return self._settled(s0, ((s, dist.get(s, INF)) for s in preds), work)
+
+    def _overflowed(self, s0: int, met, work: int) -> float:
+        self.too_large.update(met)  # its neighbours would be as large: skip them too
+        self.overflows += 1
+        self.budget = 0 if self.overflows >= MAX_OVERFLOWS else self.budget - work
+        return self.fallback(s0)
+
+    def _settled(self, s0: int, exact, work: int) -> float:
+        """Keeps the exploration's (state, h*) pairs; h*(s0)."""
+        self.budget -= work
         memo, values = self.memo, self.values
-        for s in preds:
-            values[s] = memo.setdefault(s, dist.get(s, INF))  # exact now: a fallback kept before is replaced
+        for s, v in exact:
+            values[s] = memo.setdefault(s, v)  # exact now: a fallback kept before is replaced
         return memo[s0]
 
     def _explore_compiled(self, s0: int) -> float:
@@ -150,15 +157,8 @@ class HStar:
         if outcome == "deadline":
             raise DeadlineReached
         if outcome == "overflow":
-            self.too_large.update(met[0])
-            self.overflows += 1
-            self.budget = 0 if self.overflows >= MAX_OVERFLOWS else self.budget - work
-            return self.fallback(s0)
-        self.budget -= work
-        memo, values = self.memo, self.values
-        for s, v in zip(*met):
-            values[s] = memo.setdefault(s, v)
-        return memo[s0]
+            return self._overflowed(s0, met[0], work)
+        return self._settled(s0, zip(*met), work)
 
     def belief(self, belief) -> float:
         return max_over(self, belief)

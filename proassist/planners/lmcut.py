@@ -29,7 +29,7 @@ import heapq
 
 from ..ground.task import Task, iter_bits
 from .hmax import INF
-from .kernels import kernel_class
+from .kernels import kernel_class, raw
 
 EPS = 1e-9
 
@@ -142,7 +142,7 @@ class LMCut:
     def _compute(self, s: int) -> float:
         if self.kernel is None:
             return self._compute_here(s)
-        v, cuts = self.kernel.compute(s.to_bytes(self._nbytes, "little"))
+        v, cuts = self.kernel.compute(raw(s, self._nbytes))
         if cuts is not None:
             numbers = self._tuple_number
             found = []
