@@ -22,6 +22,7 @@ from proassist.planners import LIMIT, SOLVED, UNSOLVABLE, Limits, make_planner
 from proassist.planners.belief_landmarks import landmark_bound
 from proassist.planners.hstar import HStar
 from proassist.planners.lmcut import LMCut
+from proassist.planners import reference
 from proassist.planners.reference import ReferencePlanner
 from proassist.validate.conformant import validate_conformant
 
@@ -275,3 +276,25 @@ def test_lmcut_tie_rule_is_the_one_with_the_larger_landmark_bound_at_the_start(i
     assert kept != highest
     p.solve(b0)
     assert p.lmcut.keep_ties == (kept > highest) and p.h.lmcut is p.lmcut
+
+
+def test_lmcut_tie_rule_on_a_tie_at_the_start_is_decided_by_its_first_successors(monkeypatch):
+    """logistics_p-p3-2-2's landmark bound at B0 is the same under both tie rules. Summed
+    over B0's successors, keeping the choices gives more (separate LM-cut instances,
+    here), but the first two successors tie as well: with room for their states only
+    (TIE_STATES), the rule stays LM-cut's default."""
+    _, ct, ib = grounded(*cff_files(BENCH / "logistics/logistics_p-p3-2-2"))
+    probe = ReferencePlanner(ct.task)
+    b0 = probe.project(ib.states())
+    space = probe.space
+    space.begin()
+    after = [space.belief(k) for _, k in space.successors(space.key(b0))]
+    rules = [LMCut(ct.task, keep_ties=k) for k in (True, False)]
+    assert len({landmark_bound(lm, b0) for lm in rules}) == 1
+    kept, highest = ([landmark_bound(lm, b) for b in after] for lm in rules)
+    assert sum(kept) > sum(highest) and kept[:2] == highest[:2]
+    for room, rule in ((sum(map(len, after)), True), (len(after[0]) + len(after[1]), False)):
+        monkeypatch.setattr(reference, "TIE_STATES", room)
+        p = ReferencePlanner(ct.task, Limits(expansions=0))
+        p.solve(b0)
+        assert p.lmcut.keep_ties is rule

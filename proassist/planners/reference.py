@@ -48,6 +48,11 @@ SMALL_BELIEF = 16
 # the whole group is searched, whose canonical form is cheap (dispose-06-01 with the keep,
 # side by side: 46.6 s against 42.3 s)
 REPRESENTATIVES = 1 << 28
+# states of the start's successors on which both LM-cut tie rules are tried, when they tie
+# on the start (_pick_ties): uts_l-08's 16 successors hold 256, dispose-06-01's 180; all
+# 110 of logistics_p-p2-10-10's hold 112,640, whose two LM-cuts each took the first five
+# minutes of the search
+TIE_STATES = 8192
 
 
 def _representatives(sym, space, room: int):
@@ -191,13 +196,20 @@ class ReferencePlanner(ConformantPlanner):
         """LM-cut's rule on ties (lmcut.py) changes its cuts, and with them the
         landmark bound, the better way round depending on the domain (B0: uts_l-08 46
         keeping the old choice against 37, dispose-06-01 70 against 72): both are tried
-        on the start belief, then on its successors if they tie, and the larger kept.
+        on the start belief, then on its first successors (TIE_STATES) if they tie,
+        and the larger kept.
         Whether the rule changed."""
         deadline, space = self.h.deadline, self.space
         other = LMCut(self.task, keep_ties=not self.lmcut.keep_ties)
         mine, theirs = (landmark_bound(lm, start, deadline) for lm in (self.lmcut, other))
         if mine == theirs:  # (the successors that are the start itself would add alike)
-            after = [space.belief(k) for _, k in space.successors(space.key(start))]
+            after, room = [], TIE_STATES
+            for _, k in space.successors(space.key(start)):
+                b = space.belief(k)
+                if len(b) > room:
+                    break
+                room -= len(b)
+                after.append(b)
             mine, theirs = (sum(landmark_bound(lm, b, deadline) for b in after) for lm in (self.lmcut, other))
         if theirs > mine:
             self.h.lmcut = self.lmcut = other
