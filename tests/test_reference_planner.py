@@ -18,11 +18,10 @@ from proassist.ground.conformant import ground_conformant
 from proassist.ground.task import holds
 from proassist.pddl import parse_domain, parse_problem
 from proassist.pddl.loader import ConformantModel, load_conformant
-from proassist.planners import LIMIT, SOLVED, UNSOLVABLE, Limits, make_planner
+from proassist.planners import LIMIT, SOLVED, UNSOLVABLE, Limits, make_planner, reference
 from proassist.planners.belief_landmarks import landmark_bound
 from proassist.planners.hstar import HStar
 from proassist.planners.lmcut import LMCut
-from proassist.planners import reference
 from proassist.planners.reference import ReferencePlanner
 from proassist.validate.conformant import validate_conformant
 

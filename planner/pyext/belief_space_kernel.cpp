@@ -8,8 +8,8 @@
 // numbers of its states (4 bytes each, native order), and an action's successor of a
 // belief is the set of its states' projected successors with the worlds merged that
 // differ only in goal fluents nothing reads (world_merge.py). Each state's successor
-// under each action, and its image under each swap, is kept in one bounded table, as the
-// Python StateMemos do.
+// under each action is kept in one bounded table, as the Python StateMemos do; the
+// swaps' images are made on the bits each time, which costs less than looking them up.
 //
 // A state is kept as bits and, once Python has asked for it or given it, as the Python
 // int too, with a dict from the int to its number: a belief made in Python (a symmetric
@@ -41,8 +41,8 @@ struct Space {
     std::vector<PyObject*> ints;  // owned; nullptr until Python needs it
     PyObject* numbers = nullptr;  // dict: Python int -> its number
 
-    // each (action, state)'s successor and (swap, state)'s image, keyed (action or
-    // actions + swap) << 32 | state, up to memo_limit of them, then it starts again
+    // each (action, state)'s successor, keyed action << 32 | state, up to memo_limit
+    // of them, then it starts again
     std::vector<Word> memo_keys;
     std::vector<std::uint32_t> memo_vals;
     std::size_t memo_count = 0, memo_limit = 1;
@@ -58,7 +58,8 @@ struct Space {
     std::vector<char> view_made;
     std::vector<Ints> by_object;
 
-    Words scratch;
+    Words scratch, sorted;
+    Ints order;
     std::vector<std::uint32_t> nums, succ;
 
     ~Space() { drop_states(); Py_XDECREF(numbers); }
@@ -109,18 +110,13 @@ struct Space {
 
     std::uint32_t successor(int a, std::uint32_t k) { return cached((Word(a) << 32) | k, [&] { return apply(a, k); }); }
 
-    std::uint32_t image(int sw, std::uint32_t k) {
-        return cached((Word(actions.size() + sw) << 32) | k, [&] {
-            const Word* s = state(k);
-            Words& t = scratch;
-            std::copy(s, s + words, t.begin());
-            for (auto [i, j] : swaps[sw])
-                if ((t[i >> 6] >> (i & 63) & 1) != (t[j >> 6] >> (j & 63) & 1)) {
-                    t[i >> 6] ^= Word(1) << (i & 63);
-                    t[j >> 6] ^= Word(1) << (j & 63);
-                }
-            return intern(t.data());
-        });
+    // t (a state's bits) with the fluents swap sw exchanges exchanged
+    void swap_bits(int sw, Word* t) const {
+        for (auto [i, j] : swaps[sw])
+            if ((t[i >> 6] >> (i & 63) & 1) != (t[j >> 6] >> (j & 63) & 1)) {
+                t[i >> 6] ^= Word(1) << (i & 63);
+                t[j >> 6] ^= Word(1) << (j & 63);
+            }
     }
 
     std::uint32_t apply(int a, std::uint32_t k) {
@@ -249,23 +245,51 @@ struct Space {
         return out;
     }
 
-    // states as numbers: x < y as Python ints
-    bool value_less(std::uint32_t x, std::uint32_t y) const {
-        const Word *a = state(x), *b = state(y);
+    // states' bits: a < b as Python ints
+    bool bits_less(const Word* a, const Word* b) const {
         for (int w = words - 1; w >= 0; --w)
             if (a[w] != b[w]) return a[w] < b[w];
         return false;
     }
 
-    // Symmetries._greedy over state numbers: b's representative (sorted numbers) into
-    // rep, the swaps applied into applied.
+    // rows (states' bits end to end) sorted as Python ints
+    void sort_rows(Words& rows) {
+        if (words == 1) {
+            std::sort(rows.begin(), rows.end());
+            return;
+        }
+        std::size_t n = rows.size() / words;
+        order.resize(n);
+        for (std::size_t i = 0; i < n; ++i) order[i] = int(i);
+        std::sort(order.begin(), order.end(), [&](int x, int y) {
+            return bits_less(&rows[std::size_t(x) * words], &rows[std::size_t(y) * words]);
+        });
+        sorted.resize(rows.size());
+        for (std::size_t i = 0; i < n; ++i)
+            std::copy_n(&rows[std::size_t(order[i]) * words], words, &sorted[i * words]);
+        rows.swap(sorted);
+    }
+
+    // sorted rows a < b as tuples of Python ints (as many rows in both)
+    bool rows_less(const Words& a, const Words& b) const {
+        for (std::size_t i = 0; i < a.size(); i += words)
+            for (int w = words - 1; w >= 0; --w)
+                if (a[i + w] != b[i + w]) return a[i + w] < b[i + w];
+        return false;
+    }
+
+    // Symmetries._greedy: b's representative (sorted numbers) into rep, the swaps
+    // applied into applied. The images are made on the states' bits, and only the
+    // representative's states are numbered: uts_k-08 spent 55% of its search here
+    // when every image was a look-up in the table (py-spy, 2026-12-17).
     void greedy(const std::vector<std::uint32_t>& b, std::vector<std::uint32_t>& rep, Ints& applied) {
         std::vector<std::int64_t> invariants(objects, 0);
         for (std::uint32_t k : b) {
             const std::int64_t* v = views_of(k);
             for (int o = 0; o < objects; ++o) invariants[o] += v[o];
         }
-        std::vector<std::uint32_t> st = b;
+        Words st(b.size() * words);
+        for (std::size_t i = 0; i < b.size(); ++i) std::copy_n(state(b[i]), words, &st[i * words]);
         Ints ties;
         int start = 0;
         for (std::size_t c = 0; c < classes.size(); ++c) {
@@ -279,7 +303,7 @@ struct Space {
                     if (keys[t] < keys[j]) j = t;
                 if (keys[j] != keys[i]) {
                     int k = swap_of[i * n + j];
-                    for (std::uint32_t& x : st) x = image(k, x);
+                    for (std::size_t r = 0; r < st.size(); r += words) swap_bits(k, &st[r]);
                     applied.push_back(k);
                     std::swap(keys[i], keys[j]);
                 }
@@ -287,24 +311,27 @@ struct Space {
             for (int i = 0; i + 1 < n; ++i)
                 if (keys[i] == keys[i + 1]) ties.push_back(swap_of[i * n + i + 1]);
         }
-        auto by_value = [this](std::uint32_t x, std::uint32_t y) { return value_less(x, y); };
-        std::sort(st.begin(), st.end(), by_value);
+        sort_rows(st);
         bool improved = !ties.empty() && int(ties.size()) <= max_ties;
-        std::vector<std::uint32_t> img;
+        Words img;
         while (improved) {
             improved = false;
             for (int k : ties) {
-                img.clear();
-                for (std::uint32_t x : st) img.push_back(image(k, x));
-                std::sort(img.begin(), img.end(), by_value);
-                if (std::lexicographical_compare(img.begin(), img.end(), st.begin(), st.end(), by_value)) {
+                img = st;
+                for (std::size_t r = 0; r < img.size(); r += words) swap_bits(k, &img[r]);
+                sort_rows(img);
+                if (rows_less(img, st)) {
                     st.swap(img);
                     applied.push_back(k);
                     improved = true;
                 }
             }
         }
-        rep = st;
+        rep.clear();
+        for (std::size_t r = 0; r < st.size(); r += words) {
+            std::copy_n(&st[r], words, scratch.begin());
+            rep.push_back(intern(scratch.data()));
+        }
         std::sort(rep.begin(), rep.end());
     }
 
