@@ -130,8 +130,11 @@ def test_kept_successors_and_states_start_again_alike(monkeypatch):
 
 def test_bad_arguments_are_python_errors():
     _, compiled = spaces(ground_texts(OR_DOMAIN, OR_PROBLEM)[0])
-    with pytest.raises(ValueError, match="not a belief key"):
-        compiled.belief(b"abc")
+    for bad in (b"\x80", b"ab\x00", b"\xff" * 5 + b"\x01"):  # open, repeated, over 32 bits
+        with pytest.raises(ValueError, match="not a belief key"):
+            compiled.belief(bad)
+    with pytest.raises(ValueError, match="not numbered"):
+        compiled.belief(b"abc")  # 97, 195, 294
     with pytest.raises(TypeError):
         compiled.key(["not a state"])
     with pytest.raises(OverflowError):

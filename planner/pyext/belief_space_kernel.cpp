@@ -3,10 +3,11 @@
 //
 // The same computation as BeliefSpace in proassist/planners/belief_space.py and
 // Symmetries._greedy in symmetry.py (the Python code is the specification;
-// tests/test_belief_space.py checks that both give the same keys, beliefs, successors and
-// representatives): states are numbered once, a belief's key is the packed sorted
-// numbers of its states (4 bytes each, native order), and an action's successor of a
-// belief is the set of its states' projected successors with the worlds merged that
+// tests/test_belief_space.py checks that both give the same beliefs, successors and
+// representatives, and equal keys for equal beliefs only): states are numbered once, a
+// belief's key is the sorted numbers of its states (packed by key_bytes), and an
+// action's successor of a belief is the set of its states' projected successors with
+// the worlds merged that
 // differ only in goal fluents nothing reads (world_merge.py). Each state's successor
 // under each action is kept in one bounded table, as the Python StateMemos do; the
 // swaps' images are made on the bits each time, which costs less than looking them up.
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "bitsets.hpp"
@@ -24,10 +26,22 @@
 namespace pa_kernels {
 namespace {
 
-// a belief's key: its states' numbers, packed
+// a belief's key: its states' sorted numbers, each as its difference from the one before
+// in 7-bit groups, low first, the high bit set on all but the last (LEB128). The
+// numbers of a belief's states lie close together: ipc08-blocks-4's keys take 153
+// bytes on average where 4 bytes a number took 612 (2026-12-17), and the search keeps
+// every key it meets
 PyObject* key_bytes(const std::vector<std::uint32_t>& nums) {
-    return PyBytes_FromStringAndSize(reinterpret_cast<const char*>(nums.data()),
-                                     Py_ssize_t(nums.size() * sizeof(std::uint32_t)));
+    std::string out;
+    out.reserve(nums.size() + 4);
+    std::uint32_t prev = 0;
+    for (std::uint32_t x : nums) {
+        std::uint32_t d = x - prev;
+        prev = x;
+        for (; d >= 0x80; d >>= 7) out.push_back(char(0x80 | (d & 0x7F)));
+        out.push_back(char(d));
+    }
+    return PyBytes_FromStringAndSize(out.data(), Py_ssize_t(out.size()));
 }
 
 struct Space {
@@ -415,12 +429,29 @@ bool read_key(Space* sp, PyObject* key, std::vector<std::uint32_t>& out) {
     char* raw;
     Py_ssize_t len;
     if (PyBytes_AsStringAndSize(key, &raw, &len) < 0) return false;
-    if (len % sizeof(std::uint32_t)) {
+    out.clear();
+    std::uint64_t prev = 0, d = 0;
+    int shift = 0;
+    bool well_formed = true;
+    for (Py_ssize_t i = 0; i < len && well_formed; ++i) {
+        auto byte = static_cast<unsigned char>(raw[i]);
+        d |= std::uint64_t(byte & 0x7F) << shift;
+        shift += 7;
+        if (byte & 0x80) {
+            well_formed = shift < 35;
+            continue;
+        }
+        // increasing numbers of 32 bits, as key_bytes writes them
+        well_formed = (out.empty() || d > 0) && prev + d <= 0xFFFFFFFFu;
+        prev += d;
+        out.push_back(std::uint32_t(prev));
+        d = 0;
+        shift = 0;
+    }
+    if (!well_formed || shift) {
         PyErr_SetString(PyExc_ValueError, "not a belief key");
         return false;
     }
-    out.resize(len / sizeof(std::uint32_t));
-    std::memcpy(out.data(), raw, len);
     for (std::uint32_t k : out)
         if (k >= sp->count()) {
             PyErr_SetString(PyExc_ValueError, "a belief key of states not numbered here");
