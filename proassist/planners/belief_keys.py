@@ -4,7 +4,8 @@ sorted numbers of its states.
 A search stores every belief it generates. As a frozenset of states, one of
 ipc08-blocks-4's beliefs takes about 8 KB (a hash table of 231 entries) although
 the search meets only 373 distinct states (2026-12-17); packed, it takes 4 bytes
-a state. Equal beliefs get equal keys, so keys serve as dictionary keys.
+a state (the compiled space packs the numbers tighter, belief_space_kernel.cpp).
+Equal beliefs get equal keys, so keys serve as dictionary keys.
 """
 
 from __future__ import annotations
