@@ -17,7 +17,6 @@
 // image) is keyed by dict look-ups.
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -342,10 +341,7 @@ struct Space {
             }
         }
         rep.clear();
-        for (std::size_t r = 0; r < st.size(); r += words) {
-            std::copy_n(&st[r], words, scratch.begin());
-            rep.push_back(intern(scratch.data()));
-        }
+        for (std::size_t r = 0; r < st.size(); r += words) rep.push_back(intern(&st[r]));
         std::sort(rep.begin(), rep.end());
     }
 
