@@ -193,3 +193,22 @@ def test_smallest_rung_solves_to_a_validated_plan():
     again = run_evaluate(problem, record["robot_plan"])
     assert again["valid"], again["problems"]
     assert (again["unassisted_cost"], again["human_cost"]) == (record["unassisted_cost"], record["human_cost"])
+
+
+# ------------------------------------------------------------------ the benchmark's table
+def test_bench_scaling_reports_a_solve_and_a_run_killed_at_its_limit():
+    script = REPO / "scripts" / "bench_scaling.py"
+    small, large = USAR / "p01.pddl", USAR / "ladder" / f"{USAR_RUNGS[-1]}.pddl"
+    done = subprocess.run([sys.executable, str(script), str(small), str(large), "--run-time-limit", "3"],
+                          capture_output=True, text=True, timeout=120, cwd=REPO)
+    assert done.returncode == 0, done.stderr
+    rows = [[cell.strip() for cell in re.split(r"(?<!\\)\|", line)[1:-1]]  # \| is a pipe inside a cell
+            for line in done.stdout.splitlines() if line.startswith("| ")]
+    head, p01, killed = rows[0], dict(zip(rows[0], rows[1])), dict(zip(rows[0], rows[2]))
+    assert head[0] == "instance" and "commit" in done.stdout and "load average" in done.stdout
+    # p01 at the defaults, seed 0 (docs/search.md's speed table): J 2, k 2, 3 rooms, 1 medkit
+    assert (p01["J"], p01["k"], p01["validated"]) == ("2", "2", "yes")
+    assert (p01["rooms / locations"], p01["medkits / packages"], p01["\\|B0\\|"]) == ("3", "1", "3")
+    assert int(p01["nodes"]) > 0 and int(p01["planner queries"]) > 0 and int(p01["peak MiB"]) > 0
+    assert killed["wall s"] == "> 3 (killed)" and killed["J"] == "–"
+    assert killed["\\|B0\\|"] == str(16 ** 4)
