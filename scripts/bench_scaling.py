@@ -146,9 +146,10 @@ def solve_row(name: str, size: dict, run: dict, time_limit: float) -> list:
     r = run["record"]
     if run["timed_out"]:
         return head + [f"> {time_limit:g} (killed)", "–", "–", "–", "–", peak, "–", "–", "–"]
-    if r is None:
+    if r is None:  # a refusal or a limit (cli/exits.py): the reason is the last line solve printed
         last = run["stderr"].splitlines()[-1] if run["stderr"] else ""
-        return head + [f"exit {run['exit']}: {last}", "–", "–", "–", "–", peak, "–", "–", "–"]
+        return head + [f"{run['wall_s']:.1f}", "–", "–", "–", "–", peak, f"none (exit {run['exit']}: {last})", "–",
+                       "–"]
     s, found = r["stats"], r["status"] == "found"
     # iterations/s over R's search alone (time_s), as docs/search.md's speed table
     rate = f"{r['iterations'] / r['time_s']:.0f}" if r["time_s"] else "–"
