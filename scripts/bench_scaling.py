@@ -45,12 +45,12 @@ def ladder_problems() -> list:
     return [str(p) for d in LADDERS for p in sorted(d.glob("*.pddl")) if p.name not in DOMAIN_FILES]
 
 
-def load(path: str) -> tuple:
-    """The ground instance and its size figures, computed here so that a run that times out has them too."""
+def sizes(path: str) -> dict:
+    """The instance's size figures, computed here so that a run that times out has them too."""
     model = load_macopp(path)
     inst = ground_macopp(model)
     types = list(model.problem.objects.values())
-    return inst, {"places": sum(t in PLACE_TYPES for t in types), "items": sum(t in ITEM_TYPES for t in types),
+    return {"places": sum(t in PLACE_TYPES for t in types), "items": sum(t in ITEM_TYPES for t in types),
                   "b0": InitialBelief(inst.human_init).size, "robot_actions": len(inst.robot)}
 
 
@@ -97,8 +97,8 @@ def _kill(pids: list) -> None:
 def run_solve(path: str, solve_args: list, time_limit: float, poll_s: float) -> dict:
     """{'record' (or None), 'exit', 'timed_out', 'wall_s', 'peak_kib', 'stderr'} of one solve."""
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
-        # a session of its own: the planner processes are killed with the run at the limit
         start = time.monotonic()
+        # a session of its own: the planner processes are killed with the run at the limit
         proc = subprocess.Popen([sys.executable, "-m", "proassist", "solve", path, "--json", "--seed", "0",
                                  *solve_args], stdin=subprocess.DEVNULL, stdout=out, stderr=err,
                                 start_new_session=True)
@@ -162,7 +162,7 @@ def bench_solve(problems: list, solve_args: list, time_limit: float, poll_s: flo
     print("| " + " | ".join(HEADER) + " |")
     print("|" + "---|" * len(HEADER))
     for path in problems:
-        _, size = load(path)
+        size = sizes(path)
         run = run_solve(path, solve_args, time_limit, poll_s)
         print("| " + " | ".join(map(str, solve_row(_name(path), size, run, time_limit))) + " |", flush=True)
 
@@ -172,8 +172,11 @@ def header(argv: list) -> str:
     commit = subprocess.run(["git", "-C", str(REPO), "describe", "--always", "--dirty"],
                             capture_output=True, text=True).stdout.strip() or "unknown"
     when = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
-    load = " ".join(f"{x:.2f}" for x in os.getloadavg())
-    return f"{provenance.stamp(argv)}\n\n{when}, commit {commit}, load average {load} (1, 5, 15 min) at the start.\n"
+    return f"{provenance.stamp(argv)}\n\n{when}, commit {commit}, load average {_load()} (1, 5, 15 min) at the start.\n"
+
+
+def _load() -> str:
+    return " ".join(f"{x:.2f}" for x in os.getloadavg())
 
 
 def _name(path: str) -> str:
@@ -191,7 +194,7 @@ def main(argv: list) -> int:
     problems = [p for p in args.problems if pathlib.Path(p).name not in DOMAIN_FILES] or ladder_problems()
     print(header(sys.argv))
     bench_solve(problems, solve_args, args.run_time_limit, args.poll)
-    print(f"\nload average {' '.join(f'{x:.2f}' for x in os.getloadavg())} at the end.")
+    print(f"\nload average {_load()} at the end.")
     return 0
 
 
