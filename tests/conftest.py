@@ -34,3 +34,10 @@ def write(tmp_path):
         return str(p)
 
     return _write
+
+
+@pytest.fixture(autouse=True)
+def _no_installed_cff(tmp_path_factory, monkeypatch):
+    """Tests never see a Conformant-FF the user built (proassist cff build installs it
+    under $XDG_DATA_HOME): the cff backend finds one only where a test puts it."""
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path_factory.mktemp("xdg-data")))

@@ -18,6 +18,7 @@ COMMANDS = {
     "validate-conformant": ("validate_cmd", "validate_conformant"),
     "batch": ("batch_cmd", "batch"),
     "report": ("report_cmd", "report"),
+    "cff": ("cff_cmd", "cff"),
 }
 
 

@@ -12,6 +12,9 @@ and never cached.
 
 Conformant-FF is satisficing and counts steps: the cost reported is the cost of
 its plan (its length in a domain without action costs), not an optimum.
+
+The binary: ``--cff``, else ``$PROASSIST_CFF``, else the one ``proassist cff build``
+installed (recipe.py).
 """
 
 from __future__ import annotations
@@ -28,6 +31,7 @@ from ...pddl.loader import ConformantModel
 from ..base import FAILED, SOLVED, Limits, PlanResult
 from ..interface import ConformantPlanner
 from ..plan_check import plan_failure, product_states, sample_states
+from . import recipe
 from .output import ground_name, parse_answer
 from .process import run_limited
 
@@ -40,10 +44,16 @@ class CffNotFound(InputError):
 
 
 def cff_binary(path: str | None = None) -> str:
-    """The binary to run: ``path`` (--cff), else $PROASSIST_CFF; a bare name is looked up on PATH."""
+    """The binary to run: ``path`` (--cff), else $PROASSIST_CFF (a bare name is looked up
+    on PATH), else the one ``proassist cff build`` installed."""
     given = path or os.environ.get(ENV)
     if not given:
-        raise CffNotFound(f"the cff planner needs a Conformant-FF binary: give --cff PATH or set {ENV}")
+        built = recipe.installed_binary()
+        if os.path.isfile(built) and os.access(built, os.X_OK):
+            return built
+        raise CffNotFound(f"the cff planner needs a Conformant-FF binary: give --cff PATH or set {ENV}, "
+                          f"or build one from its source release: proassist cff build PATH/conformant-ff.tgz "
+                          f"(installs {built}; third_party/cff/README.md)")
     source = "--cff" if path else ENV
     found = given if os.sep in given else (shutil.which(given) or given)
     if not os.path.exists(found):
