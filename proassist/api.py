@@ -140,7 +140,12 @@ class ConformantResult(_Result):
 
 
 class LimitReached(RuntimeError):
-    """H's unassisted problem could not be answered within the planner's limits."""
+    """H's unassisted problem could not be answered within the planner's limits
+    (``status``: the planner's answer, e.g. limit or exceeds-planner)."""
+
+    def __init__(self, message: str, status: str = "limit"):
+        super().__init__(message)
+        self.status = status
 
 
 def solve(instance: Instance | str | os.PathLike, config: SolveConfig | None = None, *,
@@ -156,7 +161,7 @@ def solve(instance: Instance | str | os.PathLike, config: SolveConfig | None = N
         return SolveResult._of(run_solve(_instance(instance), config=config, dump_dir=dump_problems,
                                          progress=progress))
     except PlannerLimit as exc:
-        raise LimitReached(str(exc)) from None
+        raise LimitReached(str(exc), exc.status) from None
 
 
 def evaluate(instance: Instance | str | os.PathLike, robot_plan: Sequence[str],

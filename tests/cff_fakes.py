@@ -62,3 +62,70 @@ def plan_output(steps: list) -> str:
     lines = ["", "ff: found legal plan as follows", ""]
     lines += [f"{'step' if i == 0 else '    '} {i:4d}: {s}" for i, s in enumerate(steps)]
     return "\n".join(lines + ["", "statistics:    0.00 seconds total time", ""])
+
+
+def strict_cff(folder: pathlib.Path, parse_stack: int | None = None, max_predicates: int | None = None,
+               name: str = "strict-cff") -> str:
+    """The compatible mode behind the refusals a real Conformant-FF showed (issue 20):
+    a goal with ``or``/``exists`` ("can't handle disjunctive goals", exit 1); with
+    ``parse_stack``, a problem of that many :init entries or more ("syntax error", what
+    bison's full stack looks like); with ``max_predicates``, a domain declaring more
+    ("too many predicates")."""
+    path = folder / name
+    path.write_text(f"""#!{sys.executable}
+import os, re, sys
+args = sys.argv[1:]
+domain, problem = args[args.index("-o") + 1], args[args.index("-f") + 1]
+text = open(problem).read()
+goal = text[text.index("(:goal"):]
+if re.search(r"\\((or|exists)\\s", goal):
+    print("\\nsorry -- this version of cff can't handle disjunctive goals.\\n")
+    sys.exit(1)
+init, depth, entries = text[text.index("(:init") + 6:text.index("(:goal")], 0, 0
+for ch in init:
+    depth += ch == "("
+    entries += ch == "(" and depth == 1
+    depth -= ch == ")"
+if {parse_stack!r} is not None and entries >= {parse_stack!r}:
+    sys.stderr.write("syntax error in line %d, ')':\\n" % (text[:text.index("(:goal")].count("\\n") - 2))
+    sys.exit(1)
+decl = open(domain).read()
+preds = decl[decl.index("(:predicates"):].split("\\n", 1)[0].count("(") - 1
+if {max_predicates!r} is not None and preds > {max_predicates!r}:
+    print("\\ntoo many predicates! increase MAX_PREDICATES (currently {max_predicates})\\n")
+    sys.exit(1)
+os.execv(sys.executable, [sys.executable, "-m", "proassist.cli", "conformant", "--cff-output"] + args)
+""")
+    path.chmod(0o755)
+    return str(path)
+
+
+def capturing(folder: pathlib.Path, capture: pathlib.Path, then: str | None = None, name: str = "capture") -> str:
+    """A binary that keeps each domain/problem pair it is given as ``capture/N/d``,
+    ``capture/N/p`` (N = 0, 1, ...), then runs ``then`` on them, or answers "proven
+    unsolvable" without one."""
+    capture.mkdir(exist_ok=True)
+    answer = (f'exec "{then}" "$@"' if then else
+              'echo; echo "best first search space empty! problem proven unsolvable."; echo; echo "statistics:"')
+    return fake_binary(folder, f"""n=$(ls "{capture}" | wc -l)
+mkdir "{capture}/$n" && cp "$2" "{capture}/$n/d" && cp "$4" "{capture}/$n/p"
+{answer}
+""", name)
+
+
+def init_entries(problem_text: str) -> list:
+    """The top-level entries of a problem's :init, each as one normalised line."""
+    from proassist.pddl.sexpr import parse_sexprs
+
+    tree = parse_sexprs(problem_text)
+    for sec in tree[0][2:]:
+        if sec and sec[0] == ":init":
+            items = list(sec[1:])
+            if len(items) == 1 and items[0] and items[0][0] == "and":  # the IPC format's (:init (and ...))
+                items = list(items[0][1:])
+            return [_flat(x) for x in items]
+    return []
+
+
+def _flat(node) -> str:
+    return "(" + " ".join(_flat(x) for x in node) + ")" if isinstance(node, list) else str(node)

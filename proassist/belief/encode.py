@@ -7,6 +7,11 @@ combinations occur), a oneof (exactly-one-true), blocking clauses (few
 combinations missing), or — in general — one fresh 0-ary "world" atom per
 combination under a oneof, with clauses tying each world to its values. Reading
 the result back gives exactly the same states (tests check it).
+
+The order of what is written is stable: atoms are listed by ``order`` (a rank per
+atom text, e.g. the user's init's order: planners/cff/dialect.py), unranked atoms
+after the ranked ones by fluent index (the sorted ground atoms); components by
+their first atom; world atoms by their states' bit patterns.
 """
 
 from __future__ import annotations
@@ -31,17 +36,18 @@ class EncodedBelief:
     world_predicates: list = field(default_factory=list)  # fresh 0-ary predicate names
 
 
-def encode_belief(states, task: Task) -> EncodedBelief:
+def encode_belief(states, task: Task, order: dict | None = None) -> EncodedBelief:
     states = list(states)
     if not states:
         raise ValueError("cannot encode an empty belief")
-    return encode_product(0, [states], task)
+    return encode_product(0, [states], task, order)
 
 
-def encode_product(base: int, components: list, task: Task) -> EncodedBelief:
+def encode_product(base: int, components: list, task: Task, order: dict | None = None) -> EncodedBelief:
     """The belief of every ``base | c1 | ... | cn`` with ci one of ``components[i]``
     (InitialBelief's form; the components' fluents are disjoint and off in base),
-    written without listing it: each component is encoded on its own."""
+    written without listing it: each component is encoded on its own. ``order``:
+    atom text -> rank, the order atoms are written in (module doc)."""
     n = len(task.fluents)
     everything = (1 << n) - 1
     always, unknown_by_comp = base, []
@@ -49,15 +55,20 @@ def encode_product(base: int, components: list, task: Task) -> EncodedBelief:
         t, f = known(choices, n)
         always |= t
         unknown_by_comp.append((choices, everything & ~(t | f)))
+    rank = order or {}
+    unranked = len(rank)
+
+    def key(i: int):
+        return (rank.get(task.fluents[i], unranked), i)
+
     static = ["(" + " ".join((p,) + args) + ")" for p, args in task.static_facts]
-    enc = EncodedBelief(known=static + [task.fluents[i] for i in iter_bits(always)], unknown=[])
-    k = 0
-    for choices, unknown_mask in unknown_by_comp:
-        if not unknown_mask:
-            continue
-        for comp in _components(choices, list(iter_bits(unknown_mask))):
-            _encode_component(enc, task, choices, comp, k)
-            k += 1
+    static.sort(key=lambda a: rank.get(a, unranked))  # stable: unranked ones keep their order
+    enc = EncodedBelief(known=static + [task.fluents[i] for i in sorted(iter_bits(always), key=key)], unknown=[])
+    parts = [(choices, sorted(comp, key=key)) for choices, unknown_mask in unknown_by_comp if unknown_mask
+             for comp in _components(choices, list(iter_bits(unknown_mask)))]
+    parts.sort(key=lambda part: key(part[1][0]))
+    for k, (choices, comp) in enumerate(parts):
+        _encode_component(enc, task, choices, comp, k)
     return enc
 
 

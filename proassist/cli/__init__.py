@@ -41,6 +41,6 @@ def main():
     """Planning for proactive assistance (MA-COPP) and conformant planning.
 
     Exit codes: 0 success, 1 unsolvable / invalid plan, 2 bad input,
-    3 limit reached, 4 no assistive plan, 5 failed runs (batch), 70 internal error,
-    130 interrupted.
+    3 limit reached, 4 no assistive plan, 5 failed runs (batch), 6 past the
+    planner's fixed limits (Conformant-FF), 70 internal error, 130 interrupted.
     """

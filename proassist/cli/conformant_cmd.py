@@ -10,7 +10,7 @@ import click
 from .. import api
 from ..pddl import file_kind
 from ..pddl.errors import InputError
-from ..planners import FAILED, LIMIT, SOLVED
+from ..planners import EXCEEDS_PLANNER, FAILED, LIMIT, SOLVED
 from ..report.text import conformant_text
 from ..runs.cff_compat import cff_compatible
 from ..runs.config import ConformantConfig
@@ -35,7 +35,8 @@ from .warn import echo_warnings
 def conformant(files, domain_opt, problem_opt, as_json, plan_out, cff_output, **opts):
     """Find a conformant plan: DOMAIN PROBLEM, or -o DOMAIN -f PROBLEM.
 
-    Exit codes: 0 plan, 1 unsolvable, 2 bad input, 3 limit reached
+    Exit codes: 0 plan, 1 unsolvable, 2 bad input, 3 limit reached,
+    6 past the planner's fixed limits (Conformant-FF's ff.h)
     (with --cff-output, Conformant-FF's: see docs/cff-backend.md).
     """
     config = config_from(ConformantConfig, opts)
@@ -52,7 +53,8 @@ def conformant(files, domain_opt, problem_opt, as_json, plan_out, cff_output, **
             fh.write("".join(a + "\n" for a in rec["plan"]))
     click.echo(json.dumps(rec) if as_json else conformant_text(rec))
     status = rec["status"]
-    sys.exit(exits.OK if status == SOLVED else exits.LIMIT if status in (LIMIT, FAILED) else exits.UNSOLVABLE)
+    sys.exit(exits.OK if status == SOLVED else exits.LIMIT if status in (LIMIT, FAILED)
+             else exits.EXCEEDS_PLANNER if status == EXCEEDS_PLANNER else exits.UNSOLVABLE)
 
 
 def _files(files, domain_opt, problem_opt):

@@ -8,6 +8,7 @@ import sys
 import click
 
 from .. import api
+from ..planners import EXCEEDS_PLANNER
 from ..report.text import solve_text
 from ..runs.config import SolveConfig
 from . import exits
@@ -32,7 +33,8 @@ def solve(problem, robot_domain, human_domain, as_json, dump_problems, html_path
     """Find R's assistive plan and H's resulting plan for an MA-COPP PROBLEM.
 
     Exit codes: 0 found, 4 no assistive plan (the reason is printed),
-    2 bad input, 3 H's unassisted problem hit the planner's limit.
+    2 bad input, 3 H's unassisted problem hit the planner's limit,
+    6 it is past the planner's fixed limits (Conformant-FF's ff.h).
     """
     config = config_from(SolveConfig, opts)
     check_writable(html_path)
@@ -42,8 +44,9 @@ def solve(problem, robot_domain, human_domain, as_json, dump_problems, html_path
             instance = api.load_instance(problem, robot_domain, human_domain, config.strict)
             rec = api.solve(instance, config, progress=tick, dump_problems=dump_problems).record
         except api.LimitReached as exc:
-            click.echo(f"limit: {exc}", err=True)
-            sys.exit(exits.LIMIT)
+            beyond = exc.status == EXCEEDS_PLANNER
+            click.echo(f"{'error' if beyond else 'limit'}: {exc}", err=True)
+            sys.exit(exits.EXCEEDS_PLANNER if beyond else exits.LIMIT)
     echo_warnings(rec["warnings"])
     click.echo(json.dumps(rec) if as_json else solve_text(rec))
     write_page(rec, html_path)

@@ -93,9 +93,7 @@ def execute(spec: dict) -> dict:
     try:
         return run_solve(spec["path"], config=config_of(spec["settings"], spec["alpha"], spec["seed"],
                                                         spec.get("workers", 1)))
-    except PlannerLimit as exc:
-        return failure("error", f"limit: {exc}")
-    except InputError as exc:
+    except (PlannerLimit, InputError) as exc:  # PlannerLimit: "H's unassisted problem: STATUS (why)"
         return failure("error", str(exc))
     except RecursionError:
         return failure("error", "input nested too deeply to process")

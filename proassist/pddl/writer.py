@@ -77,18 +77,21 @@ def effect(eff) -> str:
     return items[0] if len(items) == 1 else "(and" + "".join("\n      " + i for i in items) + ")"
 
 
-def write_domain(domain: ast.Domain, vocab=None, extra_predicates: tuple = ()) -> str:
+def write_domain(domain: ast.Domain, vocab=None, extra_predicates: tuple = (), constants: dict | None = None,
+                 actions: tuple = ()) -> str:
     """``domain``'s actions in the CFF dialect. ``vocab`` (default: the domain's)
     supplies types and predicates — an MA-COPP instance's merged vocabulary
     declares the robot's too; ``extra_predicates`` are 0-ary names a written
-    problem needs (see belief encoding)."""
+    problem needs (see belief encoding); ``constants`` (name -> type) and
+    ``actions`` (PDDL texts) are declared after the domain's own."""
     vocab = vocab or domain.vocab
     lines = [f"(define (domain {domain.name})", "  (:requirements " + " ".join(CFF_REQUIREMENTS) + ")"]
     types = [(t, p) for t, p in vocab.types.items() if t != "object"]
     if types:
         lines.append("  (:types " + " ".join(f"{t} - {p}" for t, p in types) + ")")
-    if domain.constants:
-        lines.append("  (:constants " + " ".join(f"{o} - {t}" for o, t in domain.constants.items()) + ")")
+    consts = dict(domain.constants, **(constants or {}))
+    if consts:
+        lines.append("  (:constants " + " ".join(f"{o} - {t}" for o, t in consts.items()) + ")")
     preds = [f"({p.name}{' ' if p.params else ''}{_params(p.params)})" for p in vocab.predicates.values()]
     preds += [f"({name})" for name in extra_predicates]
     lines.append("  (:predicates " + " ".join(preds) + ")")
@@ -98,6 +101,7 @@ def write_domain(domain: ast.Domain, vocab=None, extra_predicates: tuple = ()) -
         if not (isinstance(a.precondition, ast.And) and not a.precondition.parts):
             lines.append(f"    :precondition {formula(a.precondition)}")
         lines.append(f"    :effect {effect(a.effect)})")
+    lines += list(actions)
     lines.append(")")
     return "\n".join(lines) + "\n"
 

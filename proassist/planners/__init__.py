@@ -3,11 +3,11 @@ backend a sub-package (reference/, native/, cff/) declared in registry.py."""
 
 from __future__ import annotations
 
-from .base import FAILED, LIMIT, SOLVED, UNSOLVABLE, Limits, PlanResult
+from .base import EXCEEDS_PLANNER, FAILED, LIMIT, SOLVED, UNSOLVABLE, Limits, PlanResult
 from .interface import ConformantPlanner
 from .registry import DEFAULT_PLANNER, PLANNERS, Capabilities, capabilities, make_planner
 
 __all__ = [
-    "ConformantPlanner", "Limits", "PlanResult", "SOLVED", "UNSOLVABLE", "LIMIT", "FAILED",
+    "ConformantPlanner", "Limits", "PlanResult", "SOLVED", "UNSOLVABLE", "LIMIT", "FAILED", "EXCEEDS_PLANNER",
     "PLANNERS", "DEFAULT_PLANNER", "Capabilities", "capabilities", "make_planner",
 ]

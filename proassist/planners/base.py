@@ -7,6 +7,9 @@ import time
 from dataclasses import dataclass, field
 
 SOLVED, UNSOLVABLE, LIMIT, FAILED = "solved", "unsolvable", "limit", "failed"
+# the query is larger than the backend can take at all (Conformant-FF's fixed arrays, ff.h):
+# no limit given to proassist would change that, so it is not "limit"
+EXCEEDS_PLANNER = "exceeds-planner"
 INF = float("inf")
 
 
@@ -19,7 +22,7 @@ class Limits:
 
 @dataclass
 class PlanResult:
-    status: str  # SOLVED, UNSOLVABLE, LIMIT (time/expansions/memory) or FAILED (backend error)
+    status: str  # SOLVED, UNSOLVABLE, LIMIT (time/expansions/memory), EXCEEDS_PLANNER or FAILED (backend error)
     plan: tuple = ()  # ground action names, lower case
     cost: float = INF
     stats: dict = field(default_factory=dict)

@@ -9,12 +9,12 @@ import os
 import time
 from collections import Counter
 
-from ..belief.encode import write_conformant
 from ..belief.initial import InitialBelief
 from ..belief.update import replay
 from ..ground.macopp import ground_macopp
 from ..pddl.loader import ConformantModel
 from ..planners import SOLVED, UNSOLVABLE, make_planner
+from ..planners.cff.dialect import QueryWriter
 from ..search.compiled import CompiledTreeSearch
 from ..search.compiled import wanted as compiled_search
 from ..search.completion import better
@@ -33,7 +33,12 @@ from .conformant import InvalidPlanError
 
 
 class PlannerLimit(RuntimeError):
-    """H's unassisted problem could not be solved within the planner's limits."""
+    """H's unassisted problem could not be solved within the planner's limits
+    (``status``: the planner's answer, e.g. limit or exceeds-planner)."""
+
+    def __init__(self, message: str, status: str):
+        super().__init__(message)
+        self.status = status
 
 
 def human_model(model) -> ConformantModel:
@@ -46,21 +51,30 @@ def finite_or_none(x):
 
 
 class ProblemDumper:
-    """--dump-problems: the conformant PDDL emitted for each evaluated belief."""
+    """--dump-problems: the conformant PDDL emitted for each evaluated belief, as the
+    cff backend writes it; domain.pddl is rewritten whenever a node needs world atoms
+    it does not declare yet, so every node file runs with the domain beside it."""
 
     def __init__(self, folder: str, model, inst):
         os.makedirs(folder, exist_ok=True)
-        self.folder, self.model, self.inst, self.count = folder, model, inst, 0
+        self.folder, self.count = folder, 0
+        self.writer = QueryWriter(human_model(model), inst.task)
+        self.declared = None  # world predicates domain.pddl declares
 
     def __call__(self, belief) -> None:
         self.count += 1
-        dom, prob = write_conformant(self.model.human, self.model.problem, self.inst.task, belief,
-                                     name=f"node-{self.count}")
-        if self.count == 1:
-            with open(os.path.join(self.folder, "domain.pddl"), "w") as fh:
-                fh.write(dom)
+        enc = self.writer.belief(belief)
+        if self.declared is None or not self.declared.issuperset(enc.world_predicates):
+            self.declared = (self.declared or set()) | set(enc.world_predicates)
+            _write_atomically(os.path.join(self.folder, "domain.pddl"), self.writer.domain(sorted(self.declared)))
         with open(os.path.join(self.folder, f"node-{self.count:05d}.pddl"), "w") as fh:
-            fh.write(prob)
+            fh.write(self.writer.problem(enc, name=f"node-{self.count}"))
+
+
+def _write_atomically(path: str, text: str) -> None:
+    with open(path + ".tmp", "w") as fh:
+        fh.write(text)
+    os.replace(path + ".tmp", path)
 
 
 class SolveSession:
@@ -85,7 +99,8 @@ class SolveSession:
         self.alone = self.planner.solve(self.b0)
         if self.alone.status not in (SOLVED, UNSOLVABLE):
             self.planner.close()
-            raise PlannerLimit(f"H's unassisted problem: {self.alone.status} ({self.alone.message})")
+            raise PlannerLimit(f"H's unassisted problem: {self.alone.status} ({self.alone.message})",
+                               self.alone.status)
         self.unassisted = self.alone.cost if self.alone.solved else math.inf
         dumper = ProblemDumper(dump_dir, self.model, self.inst) if dump_dir else None
         self.evaluator = NodeEvaluator(self.inst, self.planner, self.unassisted, on_query=dumper)
