@@ -46,9 +46,9 @@ def solve_text(rec: dict) -> str:
     line = f"search: {rec['search']}, planner: {rec['planner']}, α = {rec['alpha']:g}, L = {rec['budget']}, seed {rec['seed']}"
     if rec["objective"] is not None:
         line += f"; objective J = {rec['objective']:g}; joint plan validated"
-    if rec.get("certified"):
-        line += " (certified optimal)"
     out.append(line)
+    if "certificate" in rec:
+        out.append(rec["certificate"])
     s = rec["stats"]
     out.append(f"nodes {s['nodes']}, evaluations {s['evaluations']}, planner queries {s['planner_queries']} "
                f"(cache hits {s['planner_cache_hits']}, limits {s['planner_limits']}"

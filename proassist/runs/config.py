@@ -55,7 +55,8 @@ class QueryRunConfig(ReadConfig):
 @dataclass(frozen=True, kw_only=True)
 class SolveConfig(QueryRunConfig):
     search: SearchParams = field(default_factory=SearchParams)
-    exact: bool = option(False, "Exhaustive search with branch-and-bound: the certified optimum (small instances).")
+    exact: bool = option(False, "Exhaustive search with branch-and-bound (small instances): the certified "
+                         "optimum with an optimal planner (docs/search.md).")
 
 
 @dataclass(frozen=True, kw_only=True)

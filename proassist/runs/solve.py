@@ -15,6 +15,7 @@ from ..ground.macopp import ground_macopp
 from ..pddl.loader import ConformantModel
 from ..planners import SOLVED, UNSOLVABLE, make_planner
 from ..planners.cff.dialect import QueryWriter
+from ..search.certificate import certificate
 from ..search.compiled import CompiledTreeSearch
 from ..search.compiled import wanted as compiled_search
 from ..search.completion import better
@@ -164,7 +165,10 @@ class SolveSession:
             "belief_shares": belief_shares(self.inst, self.b0, []),
         }
         if exact:
-            rec["certified"] = search.complete
+            caps = self.planner.capabilities
+            rec["certified"], rec["certificate"] = certificate(search.complete, search.stop_reason, self.planner_name,
+                                                               caps.optimal, self.evaluator.planner_limits)
+            rec["exhaustive"] = search.complete
         if best is None:
             rec["reason"] = _no_plan_reason(self.inst, self.unassisted, params, exact, search, self.evaluator)
         else:
