@@ -14,6 +14,7 @@ from conftest import BENCH, DRIVERLOG, REPO
 from helpers import belief_atoms, cff_files, grounded, ipc_files, state_atoms
 
 from proassist.belief.initial import InitialBelief
+from proassist.belief.update import update
 from proassist.ground.conformant import ground_conformant
 from proassist.ground.macopp import FULL, NULL, TOKEN, VARIANT, ground_macopp
 from proassist.ground.nondet import Unknown
@@ -205,6 +206,21 @@ class TestMacopp:
         assert {a.name.split()[0][1:] for a in t.actions} == {"go", "search", "take-wagon"}
         assert inst.by_token["(busy a)"] == [i for i, ra in enumerate(inst.robot)
                                              if ra.name in ("(move hall a)", "(move a a)", "(move b a)", "(pick medkit a)")]
+
+    def test_a_variant_quantifier_named_like_the_base_parameter_is_not_captured(self, write):
+        # the variant is bound to (mark ?b) by position: its ?x becomes ?b, which its
+        # own forall also binds; the when must still compare the forall's box with the marked one
+        write("robot-domain.pddl", "(define (domain r) (:types box) (:predicates (open ?b - box) (marked ?b - box))"
+                                   " (:action mark :parameters (?b - box) :effect (marked ?b))"
+                                   " (:action mark-belief :parameters (?x - box)"
+                                   "   :effect (forall (?b - box) (when (= ?b ?x) (unknown (open ?b))))))")
+        write("human-domain.pddl", "(define (domain h) (:types box) (:predicates (open ?b - box) (marked ?b - box))"
+                                   " (:action finish :parameters (?b - box) :precondition (open ?b) :effect (marked ?b)))")
+        inst = ground_macopp(load_macopp(write("p.pddl", "(define (problem q) (:domain h) (:objects b1 b2 - box)"
+                                                          " (:init) (:goal (marked b1)))")))
+        mark = next(ra for ra in inst.robot if ra.name == "(mark b1)")
+        after = update(inst, frozenset([inst.init_state]), mark, mark.action.apply(inst.init_state))
+        assert after == {0, bit(inst.task, "(open b1)")}  # captured, (open b2) would be unknown too
 
     def test_a_predicate_h_believes_otherwise_is_not_static(self, write):
         write("robot-domain.pddl", "(define (domain r) (:predicates (road) (at) (done)) (:action wait :effect (and)))")

@@ -167,8 +167,8 @@ def _subst(x, m: dict):
     if isinstance(x, (ast.And, ast.Or)):
         return type(x)(tuple(_subst(p, m) for p in x.parts), x.loc)
     if isinstance(x, (ast.Exists, ast.Forall)):
-        inner = {k: v for k, v in m.items() if k not in {p.name for p in x.params}}
-        return type(x)(x.params, _subst(x.body, inner), x.loc)
+        params, inner = _scope(x.params, m)
+        return type(x)(params, _subst(x.body, inner), x.loc)
     if isinstance(x, (ast.Add, ast.Del, ast.Unknown)):
         return type(x)(_subst(x.atom, m))
     if isinstance(x, (ast.EAnd, ast.OneOf)):
@@ -176,10 +176,27 @@ def _subst(x, m: dict):
     if isinstance(x, ast.When):
         return ast.When(_subst(x.cond, m), _subst(x.effect, m))
     if isinstance(x, ast.EForall):
-        inner = {k: v for k, v in m.items() if k not in {p.name for p in x.params}}
-        return ast.EForall(x.params, _subst(x.effect, inner))
+        params, inner = _scope(x.params, m)
+        return ast.EForall(params, _subst(x.effect, inner))
     if isinstance(x, ast.Increase):
         if isinstance(x.amount, ast.FTerm):
             return ast.Increase(ast.FTerm(x.amount.name, tuple(m.get(a, a) for a in x.amount.args), x.amount.loc))
         return x
     return x
+
+
+def _scope(params: tuple, m: dict) -> tuple:
+    """A quantifier's variables and the renaming inside it: they shadow the outer
+    names, and one that a renamed variable would become is renamed itself, so that
+    (forall (?b) (= ?b ?x)) with ?x -> ?b does not turn into (= ?b ?b)."""
+    inner = {k: v for k, v in m.items() if k not in {p.name for p in params}}
+    out = []
+    for p in params:
+        fresh = p.name
+        while fresh in inner.values():
+            fresh += ";"  # a comment starts at ';', so no parsed name contains one
+        if fresh != p.name:
+            inner[p.name] = fresh
+            p = ast.Param(fresh, p.types, p.loc)
+        out.append(p)
+    return tuple(out), inner
