@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from ..pddl import ast
 from ..pddl.errors import PDDLError
 from ..pddl.loader import MacoppModel
-from ..pddl.walk import declares_costs
+from ..pddl.walk import declares_costs, variables
 from .grounder import Grounding, GroundInit, bind_variant, make_schemas
 from .instantiate import dnf_of, ground_formula, ground_nondet
 from .task import GroundAction, Task, mask_of
@@ -67,9 +67,10 @@ def ground_macopp(model: MacoppModel) -> GroundInstance:
     for a in r.actions:
         variant = r.belief_variants.get(a.name)
         bound = bind_variant(variant, a) if variant is not None else None
+        views = _VariantViews(bound, g) if bound is not None else None
         for args, ga in g.actions(("r", a.name), r_unit):
             b = dict(zip((q.name for q in a.params), args))
-            robot.append(_perceived(a, ga, b, bound, g))
+            robot.append(_perceived(a, ga, b, views, g))
     true_init = g.init(p.init)
     state = true_init.fixed
     human_init = g.init(p.human_init) if p.human_init is not None else true_init
@@ -77,18 +78,31 @@ def ground_macopp(model: MacoppModel) -> GroundInstance:
     return GroundInstance(task, robot, state, human_init, robot_goal, not r_unit)
 
 
+class _VariantViews:
+    """A belief variant ground per binding of the parameters it reads: a variant that
+    ignores what H cannot see (which item, which road) is ground once for all of them."""
+
+    def __init__(self, variant: ast.Action, g: Grounding):
+        self.variant, self.g = variant, g
+        read = variables((variant.precondition, variant.effect))
+        self.read = tuple(q.name for q in variant.params if q.name in read)
+        self.memo = {}
+
+    def __call__(self, b: dict) -> tuple:
+        key = tuple(b[n] for n in self.read)
+        if key not in self.memo:
+            v, ctx = self.variant, self.g.ctx
+            self.memo[key] = (dnf_of(v.precondition, b, ctx), ground_nondet(v.effect, b, ctx))
+        return self.memo[key]
+
+
 def _perceived(a: ast.Action, ga: GroundAction, b: dict, variant, g: Grounding) -> RobotAction:
     observe = 0
     if a.observe is not None:
         observe = mask_of(_observed(ground_formula(a.observe, b, g.ctx), a))
     if variant is not None:
-        return RobotAction(
-            ga,
-            VARIANT,
-            variant_pre=dnf_of(variant.precondition, b, g.ctx),
-            variant_effect=ground_nondet(variant.effect, b, g.ctx),
-            observe=observe,
-        )
+        pre, effect = variant(b)
+        return RobotAction(ga, VARIANT, variant_pre=pre, variant_effect=effect, observe=observe)
     if a.observation == ast.NO_OBSERVATION:
         return RobotAction(ga, NULL, observe=observe)
     if isinstance(a.observation, ast.Token):

@@ -14,6 +14,7 @@ import itertools
 from collections import defaultdict, deque
 
 from ..pddl import ast
+from ..pddl.walk import variables
 
 
 class Schema:
@@ -25,6 +26,10 @@ class Schema:
         self.params = action.params
         self.names = tuple(p.name for p in action.params)
         self.effects = (action.effect,) + extra_effects  # belief-variant effects also add atoms
+        # a variant that ignores some parameters fires once per binding of the others
+        # (what it cannot make true then is parked with that binding and retried)
+        self.extra = [(eff, tuple(n for n in self.names if n in variables(eff))) for eff in extra_effects]
+        self.extra_fired = set()
         mandatory, pure = [], True
         for lit in _top_conjuncts(action.precondition):
             if isinstance(lit, ast.Atom):
@@ -162,8 +167,12 @@ class Reachability:
                 self.parked_bindings.append((s, args))
             return
         found[args] = None
-        for eff in s.effects:
-            self._fire(eff, b)
+        self._fire(s.action.effect, b)
+        for i, (eff, read) in enumerate(s.extra):
+            key = (i,) + tuple(b[n] for n in read)
+            if key not in s.extra_fired:
+                s.extra_fired.add(key)
+                self._fire(eff, b)
 
     def _fire(self, eff, b: dict) -> None:
         if isinstance(eff, (ast.Add, ast.Unknown)):

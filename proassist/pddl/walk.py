@@ -4,6 +4,8 @@ the validator must not share)."""
 
 from __future__ import annotations
 
+import dataclasses
+
 from . import ast
 
 
@@ -56,3 +58,21 @@ def declares_costs(domain: ast.Domain) -> bool:
     """The contract: costs are :action-costs where the domain declares them (the
     requirement, or an action that increases total-cost), else plan length."""
     return ":action-costs" in domain.requirements or any(_increases(a.effect) for a in domain.actions)
+
+
+def variables(x, out: set | None = None) -> set:
+    """Every variable name in a formula or effect, bound ones included (callers use
+    it as a safe superset of what a formula reads)."""
+    out = set() if out is None else out
+    if isinstance(x, str):
+        if x.startswith("?"):
+            out.add(x)
+    elif isinstance(x, tuple):
+        for y in x:
+            variables(y, out)
+    elif dataclasses.is_dataclass(x):
+        for f in dataclasses.fields(x):
+            if f.name != "loc":
+                variables(getattr(x, f.name), out)
+    return out
+
