@@ -64,7 +64,13 @@ class All:
     def outcomes(self, s: int) -> list:
         acc = [(0, 0)]
         for part in self.parts:
-            acc = [(a1 | a2, d1 | d2) for a1, d1 in acc for a2, d2 in part.outcomes(s)]
+            outs = part.outcomes(s)  # once per part, not once per combination so far
+            if len(outs) == 1:  # most parts: a when whose condition fails, or a plain effect
+                (a2, d2), = outs
+                if a2 or d2:
+                    acc = [(a1 | a2, d1 | d2) for a1, d1 in acc]
+            else:
+                acc = [(a1 | a2, d1 | d2) for a1, d1 in acc for a2, d2 in outs]
         return list(dict.fromkeys(acc))
 
 
