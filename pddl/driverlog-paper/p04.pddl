@@ -1,0 +1,56 @@
+; Copied from pddl/driverlog/p04.pddl by scripts/gen_paper_problems.py -- edit that file, not this one.
+; p04: MA-COPP Driverlog on the map of IPC-2002 Driverlog pfile4 (dlog-3-2-4),
+; written by scripts/gen_driverlog.py -- edit the script, not this file.
+; H (driver1 in truck1) at her post s1; R (driver2 in truck2) at s0.
+; H does not know where package1 is (one of s0 s2), package3 is (one of s0 s1 s2).
+(define (problem driverlog-p04)
+  (:domain driverlog)
+  (:objects
+    driver1 driver2 - driver
+    truck1 truck2 - truck
+    package1 package3 package4 - obj
+    s0 s1 s2 - location
+  )
+  (:init
+    (human driver1)
+    (robot driver2)
+    (in-view s1)
+    (link s0 s1)
+    (link s0 s2)
+    (link s1 s0)
+    (link s1 s2)
+    (link s2 s0)
+    (link s2 s1)
+    (driving driver1 truck1)
+    (at truck1 s1)
+    (driving driver2 truck2)
+    (at truck2 s0)
+    (at package1 s2)
+    (at package3 s0)
+    (at package4 s1)
+  )
+  (:human-init
+    (human driver1)
+    (robot driver2)
+    (in-view s1)
+    (link s0 s1)
+    (link s0 s2)
+    (link s1 s0)
+    (link s1 s2)
+    (link s2 s0)
+    (link s2 s1)
+    (driving driver1 truck1)
+    (at truck1 s1)
+    (driving driver2 truck2)
+    (at truck2 s0)
+    (oneof (at package1 s0) (at package1 s2))
+    (oneof (at package3 s0) (at package3 s1) (at package3 s2))
+    (at package4 s1)
+  )
+  (:goal (and
+    (at package1 s1)
+    (at package3 s2)
+    (at package4 s0)
+    (at truck1 s1)
+  ))
+)
