@@ -46,8 +46,10 @@ def _macopp_units() -> list:
     for folder in folders:
         files = {"robot": folder / "robot-domain.pddl", "human": folder / "human-domain.pddl"}
         problems = sorted(p for p in folder.glob("*.pddl") if p.name not in ("robot-domain.pddl", "human-domain.pddl"))
-        for role in ("robot", "human"):
-            units.append(("macopp", dict(files, problem=problems[0]), role))
+        units.append(("macopp", dict(files, problem=problems[0]), "robot"))
+        if files["human"].read_text().startswith("; Copied from"):
+            continue  # a paper-style folder (scripts/gen_paper_problems.py): only its robot domain is its own
+        units.append(("macopp", dict(files, problem=problems[0]), "human"))
         units += [("macopp", dict(files, problem=p), "problem") for p in problems]
     return units
 
