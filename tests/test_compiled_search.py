@@ -107,10 +107,12 @@ def same_tree(session: SolveSession, params: SearchParams) -> tuple:
 
 
 CASES = [(USAR / "running-example.pddl", 3000), (USAR / "study1-legible.pddl", 2000), (USAR / "p01.pddl", 2000),
-         (USAR / "p04.pddl", 1500), (DRIVERLOG / "p02.pddl", 1500), (DRIVERLOG / "p04.pddl", 1500)]
+         (USAR / "p04.pddl", 1500), (DRIVERLOG / "p02.pddl", 1500), (DRIVERLOG / "p04.pddl", 1500),
+         # the paper's style: belief variants with forall, when and oneof (docs/semantics.md)
+         (REPO / "pddl" / "usar-paper" / "running-example.pddl", 1500), (REPO / "pddl" / "driverlog-paper" / "p02.pddl", 1000)]
 
 
-@pytest.mark.parametrize("path, m", CASES, ids=lambda x: x.name if hasattr(x, "name") else str(x))
+@pytest.mark.parametrize("path, m", CASES, ids=lambda x: f"{x.parent.name}/{x.name}" if hasattr(x, "name") else str(x))
 @pytest.mark.parametrize("seed", [0, 3])
 def test_same_tree_as_the_python_search(path, m, seed):
     with SolveSession(str(path)) as s:
