@@ -15,12 +15,15 @@ struct Limits {
     long memory_mb = -1;    // planner data (states, nodes, caches)
 };
 
+// 0, or more than NO_DEADLINE_S seconds: no limit (a longer one would overflow the clock).
+constexpr double NO_DEADLINE_S = 1e9;
+
 class Deadline {
 public:
     explicit Deadline(double seconds)
         : start_(std::chrono::steady_clock::now()),
-          end_(start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                            std::chrono::duration<double>(seconds > 0 ? seconds : 1e9))) {}
+          end_(start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(
+                            seconds > 0 && seconds < NO_DEADLINE_S ? seconds : NO_DEADLINE_S))) {}
     bool passed() const { return std::chrono::steady_clock::now() > end_; }
     double elapsed() const {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

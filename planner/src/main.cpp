@@ -1,102 +1,26 @@
 // proassist-planner TASKFILE: load the ground task once, then answer belief
 // queries on stdin, one result line each on stdout (docs/native-planner.md,
-// "Line protocol"). Exit status: 0 after "quit" or end of input, 2 when the
-// task file cannot be read.
+// "Line protocol"). Exit status: 0 after "quit" or end of input; 2 when the
+// task file cannot be opened or is refused (one line "error MESSAGE" on stdout)
+// or on a usage error; 3 when loading the task runs out of memory.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
 #include "cegar.hpp"
+#include "fields.hpp"
+#include "query.hpp"
 
 using namespace pa;
 
 namespace {
-
-struct Query {
-    std::string id;
-    Mode mode = Mode::Optimal;
-    Limits limits;
-    std::string debug;
-    BeliefInput belief;
-};
-
-[[noreturn]] void protocol_error(const std::string& msg) { throw std::invalid_argument(msg); }
-
-std::string next_line(std::istream& in) {
-    std::string line;
-    if (!std::getline(in, line)) protocol_error("input ended inside a query");
-    return line;
-}
-
-void read_options(std::istringstream& head, Query& q) {
-    std::string kv;
-    while (head >> kv) {
-        size_t eq = kv.find('=');
-        if (eq == std::string::npos) protocol_error("expected key=value, got '" + kv + "'");
-        std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-        try {
-            if (k == "mode") {
-                if (v == "optimal") q.mode = Mode::Optimal;
-                else if (v == "satisficing") q.mode = Mode::Satisficing;
-                else protocol_error("unknown mode '" + v + "'");
-            } else if (k == "time") q.limits.time_s = std::stod(v);
-            else if (k == "expansions") q.limits.expansions = std::stol(v);
-            else if (k == "beliefs") q.limits.beliefs = std::stol(v);
-            else if (k == "memory_mb") q.limits.memory_mb = std::stol(v);
-            else if (k == "debug") q.debug = v;
-            else protocol_error("unknown option '" + k + "'");
-        } catch (const std::logic_error& e) {
-            if (dynamic_cast<const std::invalid_argument*>(&e) && k == "mode") throw;
-            protocol_error("bad value for " + k + ": '" + v + "'");
-        }
-    }
-}
-
-void read_belief(std::istream& in, int W, BeliefInput& b) {
-    std::istringstream line(next_line(in));
-    std::string kind;
-    long n = -1;
-    line >> kind >> n;
-    if (n < 0) protocol_error("expected 'states N' or 'product N'");
-    if (kind == "states") {
-        if (n == 0) protocol_error("an empty belief");
-        b.states.reserve(n * W);
-        for (long i = 0; i < n; ++i) {
-            std::vector<Word> s = parse_hex(next_line(in), W);
-            b.states.insert(b.states.end(), s.begin(), s.end());
-        }
-    } else if (kind == "product") {
-        b.product = true;
-        std::istringstream base(next_line(in));
-        std::string kw, hex;
-        base >> kw >> hex;
-        if (kw != "base") protocol_error("expected 'base HEX'");
-        b.base = parse_hex(hex, W);
-        for (long c = 0; c < n; ++c) {
-            std::istringstream cl(next_line(in));
-            long k = 0;
-            cl >> kw >> hex >> k;
-            if (kw != "comp" || k <= 0) protocol_error("expected 'comp MASK N HEX...'");
-            Component comp;
-            comp.mask = parse_hex(hex, W);
-            for (long i = 0; i < k; ++i) {
-                if (!(cl >> hex)) protocol_error("component has fewer choices than announced");
-                std::vector<Word> s = parse_hex(hex, W);
-                comp.choices.insert(comp.choices.end(), s.begin(), s.end());
-            }
-            b.comps.push_back(std::move(comp));
-        }
-    } else {
-        protocol_error("expected 'states N' or 'product N'");
-    }
-    if (next_line(in) != "end") protocol_error("expected 'end'");
-}
 
 const char* status_word(Status s) {
     switch (s) {
@@ -109,6 +33,7 @@ const char* status_word(Status s) {
 
 void answer(const std::string& id, const Outcome& o, const QueryStats& st, double secs) {
     std::ostringstream out;
+    out.precision(17);  // costs read back exactly
     out << "result " << id << ' ' << status_word(o.status);
     if (o.status == Status::Solved) {
         out << " cost=" << o.cost << " plan=";
@@ -130,15 +55,19 @@ int main(int argc, char** argv) {
         return 2;
     }
     Task task;
+    std::unique_ptr<Planner> planner;
     try {
         std::ifstream f(argv[1]);
-        if (!f) throw std::runtime_error(std::string("cannot open ") + argv[1]);
+        if (!f) throw std::runtime_error("cannot open " + quoted(argv[1], 4096));
         task = read_task(f);
+        planner = std::make_unique<Planner>(task);
+    } catch (const std::bad_alloc&) {
+        std::cout << "error out of memory while loading the task" << std::endl;
+        return 3;
     } catch (const std::exception& e) {
         std::cout << "error " << e.what() << std::endl;
         return 2;
     }
-    Planner planner(task);
     std::cout << "ready 1 fluents=" << task.nfluents << " actions=" << task.actions.size() << std::endl;
     std::string line;
     while (std::getline(std::cin, line)) {
@@ -156,10 +85,10 @@ int main(int argc, char** argv) {
             continue;
         }
         // the whole query first, up to its "end", so that a bad query never desynchronises the stream
-        std::string body, l;
+        std::vector<std::string> body;
         bool ended = false;
-        while (std::getline(std::cin, l)) {
-            body += l + '\n';
+        for (std::string l; std::getline(std::cin, l);) {
+            body.push_back(l);
             if (l == "end") {
                 ended = true;
                 break;
@@ -169,10 +98,10 @@ int main(int argc, char** argv) {
         Query q;
         q.id = id;
         try {
-            read_options(head, q);
-            std::istringstream in(body);
-            read_belief(in, task.W, q.belief);
-        } catch (const std::exception& e) {
+            std::vector<std::string> opts = split_fields(line);
+            read_options(std::vector<std::string>(opts.begin() + 2, opts.end()), q);
+            read_belief(body, task.W, task.nfluents, q.belief);
+        } catch (const std::exception& e) {  // QueryError, or bad_alloc on a huge belief
             std::cout << "result " << id << " failed reason=protocol message=" << e.what() << std::endl;
             continue;
         }
@@ -184,10 +113,13 @@ int main(int argc, char** argv) {
         QueryStats st;
         Outcome o;
         try {
-            o = planner.solve(q.belief, q.mode, q.limits, st);
+            o = planner->solve(q.belief, q.mode, q.limits, st);
         } catch (const std::bad_alloc&) {
             o.status = Status::Limit;
             o.reason = "memory";
+        } catch (const std::exception& e) {  // a bug: answer it rather than die
+            std::cout << "result " << id << " failed reason=internal message=" << e.what() << std::endl;
+            continue;
         }
         answer(id, o, st, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }

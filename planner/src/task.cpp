@@ -1,27 +1,10 @@
 #include "task.hpp"
 
-#include <sstream>
 #include <stdexcept>
 
-namespace pa {
+#include "fields.hpp"
 
-std::vector<Word> parse_hex(const std::string& hex, int W) {
-    std::vector<Word> out(W, 0);
-    int nd = static_cast<int>(hex.size());
-    for (int k = 0; k < nd; ++k) {
-        char c = hex[nd - 1 - k];
-        Word v;
-        if (c >= '0' && c <= '9') v = c - '0';
-        else if (c >= 'a' && c <= 'f') v = c - 'a' + 10;
-        else if (c >= 'A' && c <= 'F') v = c - 'A' + 10;
-        else throw std::runtime_error("bad hex digit in '" + hex + "'");
-        if (v == 0) continue;
-        int word = k / 16;
-        if (word >= W) throw std::runtime_error("mask '" + hex + "' wider than the fluents");
-        out[word] |= v << (4 * (k % 16));
-    }
-    return out;
-}
+namespace pa {
 
 std::vector<int> bits_of(const std::vector<Word>& m) {
     std::vector<int> out;
@@ -32,56 +15,87 @@ std::vector<int> bits_of(const std::vector<Word>& m) {
 
 namespace {
 
+// One line at a time, as fields; every failure names the line.
 struct Reader {
     explicit Reader(std::istream& i) : in(i) {}
     std::istream& in;
-    int line = 0;
-    std::istringstream cur;
+    long line = 0;
+    std::string text;                 // the current line
+    std::vector<std::string> fields;  // its fields
+    size_t pos = 0;                   // next field
 
-    bool next(std::string& keyword) {
-        std::string text;
+    bool next_line() {
         while (std::getline(in, text)) {
             ++line;
-            if (text.empty()) continue;
-            cur.clear();
-            cur.str(text);
-            cur >> keyword;
-            return true;
+            fields = split_fields(text);
+            pos = 0;
+            if (!fields.empty()) return true;
         }
         return false;
     }
-    void expect(const std::string& kw) {
-        std::string got;
-        if (!next(got) || got != kw) fail("expected '" + kw + "', got '" + got + "'");
+    // The next non-empty line, which must start with kw.
+    void expect(const char* kw) {
+        if (!next_line()) fail(std::string("the file ends where '") + kw + "' was expected");
+        if (fields[0] != kw) fail(std::string("expected '") + kw + "', got " + quoted(fields[0]));
+        pos = 1;
     }
     [[noreturn]] void fail(const std::string& msg) const {
         throw std::runtime_error("task line " + std::to_string(line) + ": " + msg);
     }
-    long integer() {
-        long v;
-        if (!(cur >> v)) fail("expected an integer");
-        return v;
+    const std::string& field(const char* what) {
+        if (pos >= fields.size()) fail(std::string("expected ") + what + " after " + quoted(fields[pos - 1]));
+        return fields[pos++];
     }
-    std::string word() {
-        std::string w;
-        if (!(cur >> w)) fail("expected a field");
-        return w;
+    long count(const char* what, long max = MAX_COUNT) {
+        const std::string& f = field(what);
+        try {
+            return parse_count(f, max, what);
+        } catch (const FieldError& e) {
+            fail(e.what());
+        }
     }
-    std::string rest() {
-        std::string r;
-        std::getline(cur, r);
-        size_t b = r.find_first_not_of(' ');
-        return b == std::string::npos ? "" : r.substr(b);
+    std::vector<Word> mask(const Task& t) {
+        const std::string& f = field("a hex mask");
+        try {
+            return parse_mask(f, t.W, t.nfluents);
+        } catch (const FieldError& e) {
+            fail(e.what());
+        }
+    }
+    double cost() {
+        const std::string& f = field("a cost");
+        try {
+            return parse_cost(f);
+        } catch (const FieldError& e) {
+            fail(e.what());
+        }
+    }
+    void end_of_line() const {
+        if (pos < fields.size()) fail("unexpected " + quoted(fields[pos]) + " at the end of the line");
+    }
+    // The text of the line after its first field(s) (a name), trimmed.
+    std::string rest() const {
+        size_t i = 0;
+        for (size_t k = 0; k < pos; ++k) {
+            i = text.find_first_not_of(" \t\r\v\f", i);
+            i = text.find_first_of(" \t\r\v\f", i);
+        }
+        size_t b = text.find_first_not_of(" \t\r\v\f", i == std::string::npos ? text.size() : i);
+        size_t e = text.find_last_not_of(" \t\r\v\f");
+        return b == std::string::npos ? "" : text.substr(b, e + 1 - b);
     }
 };
 
-std::vector<Term> read_dnf(Reader& r, int W) {
-    long k = r.integer();
-    if (k < 0) r.fail("negative term count");
+// "K POS1 NEG1 ... POSK NEGK" on the rest of the line, and nothing else.
+std::vector<Term> read_dnf(Reader& r, const Task& t) {
+    long k = r.count("a term count");
+    if (static_cast<long>(r.fields.size() - r.pos) != 2 * k)
+        r.fail("expected " + std::to_string(k) + " terms (" + std::to_string(2 * k) + " masks), got " +
+               std::to_string(r.fields.size() - r.pos) + " masks");
     std::vector<Term> out(k);
-    for (Term& t : out) {
-        t.pos = parse_hex(r.word(), W);
-        t.neg = parse_hex(r.word(), W);
+    for (Term& term : out) {
+        term.pos = r.mask(t);
+        term.neg = r.mask(t);
     }
     return out;
 }
@@ -91,47 +105,49 @@ std::vector<Term> read_dnf(Reader& r, int W) {
 Task read_task(std::istream& in) {
     Reader r(in);
     Task t;
-    std::string kw;
-    if (!r.next(kw) || kw != "proassist-task") r.fail("not a proassist task file");
-    if (r.integer() != 1) r.fail("unsupported task format version (this planner reads 1)");
+    if (!r.next_line() || r.fields[0] != "proassist-task") r.fail("not a proassist task file");
+    r.pos = 1;
+    if (r.field("a format version") != "1") r.fail("unsupported task format version (this planner reads 1)");
+    r.end_of_line();
     r.expect("fluents");
-    t.nfluents = static_cast<int>(r.integer());
-    if (t.nfluents < 0) r.fail("negative fluent count");
+    t.nfluents = static_cast<int>(r.count("a fluent count", MAX_FLUENTS));
+    r.end_of_line();
     t.W = t.nfluents == 0 ? 1 : (t.nfluents + 63) / 64;
     for (int i = 0; i < t.nfluents; ++i) {
         r.expect("fluent");
         t.fluents.push_back(r.rest());
     }
     r.expect("actions");
-    long m = r.integer();
+    long m = r.count("an action count");
+    r.end_of_line();
     for (long i = 0; i < m; ++i) {
         Action a;
         r.expect("action");
-        std::string c = r.word();
-        try {
-            a.cost = std::stod(c);
-        } catch (...) {
-            r.fail("bad cost '" + c + "'");
-        }
+        a.cost = r.cost();
         a.name = r.rest();
+        if (a.name.empty()) r.fail("expected an action name after the cost");
         r.expect("pre");
-        a.pre = read_dnf(r, t.W);
+        a.pre = read_dnf(r, t);
         r.expect("effects");
-        long e = r.integer();
+        long e = r.count("an effect count");
+        r.end_of_line();
         for (long j = 0; j < e; ++j) {
             r.expect("eff");
             Effect ef;
-            ef.cpos = parse_hex(r.word(), t.W);
-            ef.cneg = parse_hex(r.word(), t.W);
-            ef.add = parse_hex(r.word(), t.W);
-            ef.del = parse_hex(r.word(), t.W);
+            ef.cpos = r.mask(t);
+            ef.cneg = r.mask(t);
+            ef.add = r.mask(t);
+            ef.del = r.mask(t);
+            r.end_of_line();
             a.effects.push_back(std::move(ef));
         }
         t.actions.push_back(std::move(a));
     }
     r.expect("goal");
-    t.goal = read_dnf(r, t.W);
+    t.goal = read_dnf(r, t);
     r.expect("end");
+    r.end_of_line();
+    if (r.next_line()) r.fail("unexpected " + quoted(r.fields[0]) + " after 'end'");
     return t;
 }
 

@@ -35,10 +35,10 @@ struct Task {
     std::vector<Term> goal;  // DNF
 };
 
-// Throws std::runtime_error with a line number on malformed input.
+// Throws std::runtime_error ("task line N: ...", one line) on any input that is
+// not exactly the format: every count, mask, cost and keyword is checked
+// (fields.hpp), so a task that loads never indexes past its fluents.
 Task read_task(std::istream& in);
-// A hex mask (Python's format(m, "x")) into W words.
-std::vector<Word> parse_hex(const std::string& hex, int W);
 
 inline bool term_holds(const Term& t, const Word* s, int W) {
     for (int i = 0; i < W; ++i)
