@@ -82,6 +82,24 @@ def parse_result(line: str, names: list) -> PlanResult:
     return PlanResult(FAILED, stats=stats, message=fields.get("message", fields.get("reason", "planner failed")))
 
 
+def states_body(belief) -> str:
+    """The body of a query on an explicit belief (its states sorted)."""
+    states = sorted(belief)
+    return f"states {len(states)}\n" + "".join(hexmask(s) + "\n" for s in states)
+
+
+def product_body(base: int, choices: list) -> str:
+    """The body of a query on a product belief: ``base`` with one choice from each
+    component; a component's mask is the union of its choices."""
+    lines = [f"product {len(choices)}", f"base {hexmask(base)}"]
+    for ch in choices:
+        mask = 0
+        for c in ch:
+            mask |= c
+        lines.append(f"comp {hexmask(mask)} {len(ch)} " + " ".join(map(hexmask, ch)))
+    return "\n".join(lines) + "\n"
+
+
 class NativePlanner(ConformantPlanner):
     name = "native"
 
@@ -112,30 +130,17 @@ class NativePlanner(ConformantPlanner):
             return PlanResult(FAILED, message=f"planner worker failed: {reply} (restarted)")
         return parse_result(reply, self._names)
 
-    @staticmethod
-    def _states_body(belief) -> str:
-        states = sorted(belief)
-        return f"states {len(states)}\n" + "".join(hexmask(s) + "\n" for s in states)
-
     def _solve(self, belief: frozenset) -> PlanResult:
-        return self._answer(self.pool.run([self._query(self._states_body(belief))])[0])
+        return self._answer(self.pool.run([self._query(states_body(belief))])[0])
 
     def _solve_batch(self, beliefs: list) -> list:
         """In parallel over the pool."""
-        return [self._answer(r) for r in self.pool.run([self._query(self._states_body(b)) for b in beliefs])]
+        return [self._answer(r) for r in self.pool.run([self._query(states_body(b)) for b in beliefs])]
 
     def solve_init(self, init: InitialBelief) -> PlanResult:
         """Plan from the initial belief given as independent components; never listed here."""
         base, choices = self.project_components(init)
-        comps = []
-        for ch in choices:
-            mask = 0
-            for c in ch:
-                mask |= c
-            comps.append((mask, ch))
-        lines = [f"product {len(comps)}", f"base {hexmask(base)}"]
-        lines += [f"comp {hexmask(mask)} {len(ch)} " + " ".join(map(hexmask, ch)) for mask, ch in comps]
-        result = self._answer(self.pool.run([self._query("\n".join(lines) + "\n")])[0])
+        result = self._answer(self.pool.run([self._query(product_body(base, choices))])[0])
         result.stats.setdefault("belief_size", init.size)
         return result
 
