@@ -456,7 +456,7 @@ class TestFeatures:
 
     def test_negative_and_conditional_costs_are_refused(self):
         e = err(parse_domain, COST_DOMAIN.replace("(increase (total-cost) 2.5)", "(increase (total-cost) -1)"))
-        assert e.message == "action costs must not be negative"
+        assert e.message == "action costs must not be negative, found -1"
         e = err(parse_domain, COST_DOMAIN.replace("(increase (total-cost) 2.5)", "(increase (other) 2)"))
         assert "other numeric effects are not supported" in e.message
 

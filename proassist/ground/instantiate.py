@@ -10,6 +10,7 @@ from __future__ import annotations
 import itertools
 
 from ..pddl import ast
+from ..pddl.costs import cost_error
 from ..pddl.errors import PDDLError
 from .nondet import NOTHING, OneOf, Sets, Unknown, When, all_of
 from .task import CondEffect
@@ -153,6 +154,9 @@ def ground_effects(eff, binding: dict, ctx: GroundingContext, action: ast.Action
     groups: dict = {}
     cost = [0.0]
     _collect(eff, binding, ctx, ((0, 0),), groups, cost, action, top=True)
+    problem = cost_error(cost[0], f"{cost[0]!r}, the sum of its increases")
+    if problem:  # each increase was in range, their sum is not
+        raise PDDLError(f"action '{action.name}' with {_binding_text(binding)}: {problem}", *action.loc)
     effects = tuple(
         CondEffect(pos, neg, add, dele) for (pos, neg), (add, dele) in sorted(groups.items()) if add or dele
     )
@@ -196,8 +200,16 @@ def cost_value(amount, binding, ctx, action) -> float:
                 f"action '{action.name}' costs ({' '.join((key[0],) + key[1])}), which :init does not define",
                 *amount.loc,
             )
-        return float(ctx.fvalues[key])
+        value = float(ctx.fvalues[key])
+        problem = cost_error(value, f"({' '.join((key[0],) + key[1])}) = {value!r} in :init")
+        if problem:
+            raise PDDLError(f"action '{action.name}': {problem}", *amount.loc)
+        return value
     return float(amount)
+
+
+def _binding_text(binding: dict) -> str:
+    return ", ".join(f"{k} = {v}" for k, v in binding.items()) or "no parameters"
 
 
 # ------------------------------------------- nondeterministic (belief) effects

@@ -11,6 +11,7 @@ conformant inits in both the Conformant-FF and the IPC dialect.
 from __future__ import annotations
 
 from . import ast
+from .costs import cost_error
 from .errors import PDDLError
 from .sexpr import SList, Sym, error_at, parse_file, parse_sexprs
 from .vocabulary import ROOT_TYPE, Vocabulary
@@ -482,8 +483,9 @@ class _FormulaParser:
         amount = node[2]
         if isinstance(amount, Sym):
             value = _number(amount)
-            if value < 0:
-                raise error_at(amount, "action costs must not be negative")
+            problem = cost_error(value, str(amount))
+            if problem:
+                raise error_at(amount, problem)
             return ast.Increase(value)
         amount = _expect_list(amount, "a number or a function term")
         if not amount:
@@ -519,6 +521,8 @@ def _number(sym: Sym) -> float:
         raise error_at(sym, f"expected a number, found '{sym}'") from None
     if value != value or value in (float("inf"), float("-inf")):
         raise error_at(sym, f"expected a finite number, found '{sym}'")
+    if value == 0 and cost_error(0.0, str(sym)):  # too small for a double: it would be read as 0
+        raise error_at(sym, f"'{sym}' is too close to 0 for a double (it would be read as 0)")
     return value
 
 

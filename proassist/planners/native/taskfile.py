@@ -18,6 +18,7 @@ docs/native-planner.md::
 from __future__ import annotations
 
 from ...ground.task import Task
+from ...pddl.costs import cost_error
 
 FORMAT_VERSION = 1
 
@@ -43,6 +44,9 @@ def task_lines(task: Task):
         yield f"fluent {f}"
     yield f"actions {len(task.actions)}"
     for a in (task.actions[i] for i in action_order(task)):
+        problem = cost_error(a.cost)
+        if problem:  # the grounder refuses such costs; a task built by hand may not
+            raise ValueError(f"{a.name}: {problem}")
         yield f"action {a.cost!r} {a.name}"
         yield f"pre {_dnf(a.pre)}"
         yield f"effects {len(a.effects)}"
