@@ -8,7 +8,7 @@ target_compile_options(pa_core PRIVATE -Wall -Wextra)
 # proassist-planner: the native conformant planner (one binary, no dependencies).
 add_executable(proassist-planner
     src/main.cpp src/query.cpp src/hmax.cpp src/evaluator.cpp src/joint_relaxed.cpp
-    src/belief_search.cpp src/plan_check.cpp src/cegar.cpp src/plan_shorten.cpp)
+    src/belief_search.cpp src/plan_check.cpp src/case_split.cpp src/cegar.cpp src/plan_shorten.cpp)
 target_compile_features(proassist-planner PRIVATE cxx_std_17)
 set_target_properties(proassist-planner PROPERTIES CXX_EXTENSIONS OFF)
 target_compile_options(proassist-planner PRIVATE -Wall -Wextra)

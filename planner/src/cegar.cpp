@@ -24,7 +24,8 @@ void Planner::reset_caches_if_large(const Limits& limits) {
     eval_ = std::make_unique<Evaluator>(task_, *store_);
 }
 
-Outcome Planner::solve(const BeliefInput& belief, Mode mode, const Limits& limits, QueryStats& stats) {
+Outcome Planner::solve(const BeliefInput& belief, Mode mode, const Limits& limits, QueryStats& stats,
+                       long double enumerate) {
     reset_caches_if_large(limits);
     Deadline deadline(limits.time_s);
     int W = task_.W;
@@ -55,18 +56,19 @@ Outcome Planner::solve(const BeliefInput& belief, Mode mode, const Limits& limit
         out.expanded = total.expanded;
         out.generated = total.generated;
         if (out.status == Status::Solved && mode == Mode::Satisficing) {
-            out.plan = shorten_plan(task_, *store_, sample, out.plan);
+            out.plan = shorten_plan(task_, *store_, sample, out.plan, deadline);
             out.cost = 0;
             for (int a : out.plan) out.cost += task_.actions[a].cost;
         }
         if (out.status != Status::Solved || whole) return out;
-        // product beliefs: one per failing group of checks, diverse by construction; listed
+        // product beliefs: one per failing group of checks (several from a group decided by
+        // case splitting), diverse by construction; listed
         // beliefs: as many as the sample has (geometric growth, few rounds), spread out
         size_t cex = belief.product ? MAX_COUNTEREXAMPLES : std::min(sample.size(), MAX_COUNTEREXAMPLES);
-        CheckResult cr = check_plan(task_, belief, out.plan, cex, deadline);
-        if (!cr.decided) {
+        CheckResult cr = check_plan(task_, belief, out.plan, cex, deadline, enumerate);
+        if (!cr.decided) {  // only when time ran out: the check is exact and has no other bound
             out.status = Status::Limit;
-            out.reason = deadline.passed() ? "time" : "check";
+            out.reason = "time";
             out.plan.clear();
             return out;
         }

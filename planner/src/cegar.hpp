@@ -10,6 +10,7 @@
 #include "belief_input.hpp"
 #include "evaluator.hpp"
 #include "limits.hpp"
+#include "plan_check.hpp"
 
 namespace pa {
 
@@ -26,7 +27,9 @@ constexpr size_t MAX_COUNTEREXAMPLES = 64;
 class Planner {
 public:
     explicit Planner(const Task& t);
-    Outcome solve(const BeliefInput& belief, Mode mode, const Limits& limits, QueryStats& stats);
+    // enumerate: see check_plan (the default, or 0 to split every group: a test hook)
+    Outcome solve(const BeliefInput& belief, Mode mode, const Limits& limits, QueryStats& stats,
+                  long double enumerate = CHECK_BUDGET);
 
 private:
     void reset_caches_if_large(const Limits& limits);

@@ -105,7 +105,8 @@ int main(int argc, char** argv) {
             std::cout << "result " << id << " failed reason=protocol message=" << e.what() << std::endl;
             continue;
         }
-        // Test hooks for the parent's crash and hang handling (tests/test_native_pool.py).
+        // Test hooks for the parent's crash and hang handling (tests/test_native_pool.py);
+        // debug=split: every product check by case splitting (tests/test_huge_beliefs.py).
         if (q.debug == "crash") std::abort();
         if (q.debug == "hang")
             while (true) std::this_thread::sleep_for(std::chrono::seconds(1));
@@ -113,7 +114,7 @@ int main(int argc, char** argv) {
         QueryStats st;
         Outcome o;
         try {
-            o = planner->solve(q.belief, q.mode, q.limits, st);
+            o = planner->solve(q.belief, q.mode, q.limits, st, q.debug == "split" ? 0 : CHECK_BUDGET);
         } catch (const std::bad_alloc&) {
             o.status = Status::Limit;
             o.reason = "memory";

@@ -1,5 +1,7 @@
 #include "plan_check.hpp"
 
+#include "case_split.hpp"
+
 #include <algorithm>
 #include <map>
 
@@ -20,11 +22,8 @@ void BeliefInput::compose(const std::vector<int>& choice, Word* out, int W) cons
     }
 }
 
-namespace {
-
-// First failing check of the plan from s: step index, or plan.size() for the goal; -1 if none.
 long first_failure(const Task& task, const std::vector<int>& plan, const Word* s0, std::vector<Word>& a,
-                   std::vector<Word>& b, size_t last_step = static_cast<size_t>(-1)) {
+                   std::vector<Word>& b, size_t last_step) {
     int W = task.W;
     std::copy(s0, s0 + W, a.begin());
     for (size_t t = 0; t < plan.size(); ++t) {
@@ -36,6 +35,8 @@ long first_failure(const Task& task, const std::vector<int>& plan, const Word* s
     }
     return dnf_holds(task.goal, a.data(), W) ? -1 : static_cast<long>(plan.size());
 }
+
+namespace {
 
 int distance(const Word* a, const Word* b, int W) {
     int d = 0;
@@ -94,24 +95,8 @@ CheckResult check_listed(const Task& task, const Word* states, size_t n, const s
     return r;
 }
 
-std::vector<Word> listed_product(const BeliefInput& belief, int W) {
-    std::vector<Word> out;
-    std::vector<int> choice(belief.comps.size(), 0);
-    std::vector<Word> s(W);
-    while (true) {
-        belief.compose(choice, s.data(), W);
-        out.insert(out.end(), s.begin(), s.end());
-        size_t c = 0;
-        for (; c < choice.size(); ++c) {
-            if (++choice[c] < belief.comps[c].count(W)) break;
-            choice[c] = 0;
-        }
-        if (c == choice.size()) return out;
-    }
-}
-
 CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, const std::vector<int>& plan,
-                               size_t max_cex, const Deadline& deadline) {
+                               size_t max_cex, const Deadline& deadline, long double enumerate) {
     int W = task.W, n = task.nfluents;
     // rel[p]: initial fluents p's current value depends on
     std::vector<std::vector<Word>> rel(n, std::vector<Word>(W, 0));
@@ -193,16 +178,20 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
 
     CheckResult r;
     std::vector<Word> a(W), b(W), s(W);
-    for (size_t gi = 0; gi < groups.size(); ++gi) {
-        long double combos = 1;
-        for (int c : groups[gi]) combos *= belief.comps[c].count(W);
-        if (combos > CHECK_BUDGET) {
-            r.decided = false;
-            return r;
-        }
-    }
     for (size_t gi = 0; gi < groups.size() && r.counterexamples.size() < max_cex; ++gi) {
         const std::vector<int>& cs = groups[gi];
+        long double combos = 1;
+        for (int c : cs) combos *= belief.comps[c].count(W);
+        if (combos > enumerate) {
+            // a group this large stands for many checks: it may give several counterexamples
+            size_t want = max_cex - r.counterexamples.size();
+            if (split_check(task, belief, plan, cs, group_last[gi], deadline, want, r.counterexamples) ==
+                SplitVerdict::Undecided) {
+                r.decided = false;
+                return r;
+            }
+            continue;
+        }
         std::vector<int> choice(belief.comps.size(), 0);
         long k = 0;
         while (true) {
@@ -229,14 +218,11 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
 }  // namespace
 
 CheckResult check_plan(const Task& task, const BeliefInput& belief, const std::vector<int>& plan,
-                       size_t max_cex, const Deadline& deadline) {
+                       size_t max_cex, const Deadline& deadline, long double enumerate) {
     int W = task.W;
     if (!belief.product) return check_listed(task, belief.states.data(), belief.states.size() / W, plan, max_cex, deadline);
-    // relevance first: it finds one counterexample per failing group of checks, diverse ones
-    CheckResult r = check_by_relevance(task, belief, plan, max_cex, deadline);
-    if (r.decided || belief.size(W) > LIST_LIMIT || deadline.passed()) return r;
-    std::vector<Word> all = listed_product(belief, W);
-    return check_listed(task, all.data(), all.size() / W, plan, max_cex, deadline);
+    // one counterexample per failing group of checks, diverse ones
+    return check_by_relevance(task, belief, plan, max_cex, deadline, enumerate);
 }
 
 }  // namespace pa

@@ -28,10 +28,11 @@ bool step(const Task& task, const Belief& b, int a, Belief& out) {
     return true;
 }
 
-bool valid(const Task& task, const Belief& b0, const std::vector<int>& plan) {
+// Do plan's steps from `from` on reach the goal from every state of b?
+bool valid_from(const Task& task, const Belief& b0, const std::vector<int>& plan, size_t from) {
     Belief b = b0, nb;
-    for (int a : plan) {
-        if (!step(task, b, a, nb)) return false;
+    for (size_t t = from; t < plan.size(); ++t) {
+        if (!step(task, b, plan[t], nb)) return false;
         b.swap(nb);
     }
     for (size_t i = 0; i < b.size(); i += task.W)
@@ -42,7 +43,7 @@ bool valid(const Task& task, const Belief& b0, const std::vector<int>& plan) {
 }  // namespace
 
 std::vector<int> shorten_plan(const Task& task, const StateStore& store, const std::vector<int>& states,
-                              std::vector<int> plan) {
+                              std::vector<int> plan, const Deadline& deadline) {
     int W = task.W;
     Belief b0;
     std::vector<std::vector<Word>> init;
@@ -70,14 +71,19 @@ std::vector<int> shorten_plan(const Task& task, const StateStore& store, const s
         ++i;
     }
     plan.swap(cut);
-    // single steps, while any goes
+    // single steps, while any goes, from the last one back: dropping step i leaves the
+    // beliefs before it as they were, so the rest is simulated from the one before i
     for (bool changed = true; changed;) {
         changed = false;
+        along.assign(1, b0);
+        for (size_t t = 0; t + 1 < plan.size(); ++t) {
+            step(task, along.back(), plan[t], nb);
+            along.push_back(nb);
+        }
         for (size_t i = plan.size(); i-- > 0;) {
-            std::vector<int> shorter(plan);
-            shorter.erase(shorter.begin() + static_cast<long>(i));
-            if (task.actions[plan[i]].cost >= 0 && valid(task, b0, shorter)) {
-                plan.swap(shorter);
+            if (deadline.passed()) return plan;  // valid as it is, only longer than it could be
+            if (task.actions[plan[i]].cost >= 0 && valid_from(task, along[i], plan, i + 1)) {
+                plan.erase(plan.begin() + static_cast<long>(i));
                 changed = true;
             }
         }

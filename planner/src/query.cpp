@@ -53,7 +53,7 @@ void read_options(const std::vector<std::string>& fields, Query& q) {
         else if (k == "beliefs") q.limits.beliefs = option_count(v, "a belief limit");
         else if (k == "memory_mb") q.limits.memory_mb = option_count(v, "a memory limit");
         else if (k == "debug") {
-            if (v != "crash" && v != "hang") refuse("unknown debug value " + quoted(v));
+            if (v != "crash" && v != "hang" && v != "split") refuse("unknown debug value " + quoted(v));
             q.debug = v;
         } else refuse("unknown option " + quoted(k));
     }

@@ -20,7 +20,7 @@ struct Query {
     std::string id;
     Mode mode = Mode::Optimal;
     Limits limits;
-    std::string debug;  // "", "crash" or "hang" (the pool's tests)
+    std::string debug;  // "", or a test hook: "crash", "hang" (the pool's tests), "split"
     BeliefInput belief;
 };
 
