@@ -139,6 +139,7 @@ def test_a_bad_query_is_answered_failed_and_the_stream_stays_in_step(tmp_path, c
     assert out[2] == "pong" and out[3].startswith("result 8 solved cost=1 plan=0 "), out
 
 
-def test_a_huge_time_limit_means_no_limit(tmp_path):
-    rc, out = run(tmp_path, task_text(), "query 1 time=1e300\nstates 1\n1\nend\nquit\n")
+def test_huge_limits_mean_no_limit(tmp_path):
+    rc, out = run(tmp_path, task_text(), "query 1 time=1e300 expansions=4611686018427387904 beliefs=10000000000000\n"
+                                         "states 1\n1\nend\nquit\n")
     assert rc == 0 and out[1].startswith("result 1 solved "), out

@@ -8,9 +8,9 @@ namespace {
 
 [[noreturn]] void refuse(const std::string& msg) { throw QueryError(msg); }
 
-long option_count(const std::string& v, const char* what) {
+long option_count(const std::string& v, const char* what, long max = MAX_OPTION) {
     try {
-        return parse_count(v, MAX_OPTION, what);
+        return parse_count(v, max, what);
     } catch (const FieldError& e) {
         refuse(e.what());
     }
@@ -51,7 +51,7 @@ void read_options(const std::vector<std::string>& fields, Query& q) {
             }
         } else if (k == "expansions") q.limits.expansions = option_count(v, "an expansion limit");
         else if (k == "beliefs") q.limits.beliefs = option_count(v, "a belief limit");
-        else if (k == "memory_mb") q.limits.memory_mb = option_count(v, "a memory limit");
+        else if (k == "memory_mb") q.limits.memory_mb = option_count(v, "a memory limit", MAX_MEMORY_MB);
         else if (k == "debug") {
             if (v != "crash" && v != "hang" && v != "split") refuse("unknown debug value " + quoted(v));
             q.debug = v;

@@ -24,8 +24,9 @@ struct Query {
     BeliefInput belief;
 };
 
-// The largest value of expansions=, beliefs= and memory_mb=.
-constexpr long MAX_OPTION = 1L << 40;
+// The largest value of expansions= and beliefs=, and of memory_mb= (its bytes fit a size_t).
+constexpr long MAX_OPTION = 1L << 62;
+constexpr long MAX_MEMORY_MB = 1L << 40;
 
 // key=value options (the fields after "query ID").
 void read_options(const std::vector<std::string>& fields, Query& q);
