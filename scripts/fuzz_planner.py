@@ -42,7 +42,8 @@ sys.path.insert(0, str(REPO / "tests"))
 QUERY_OPTIONS = "mode={mode} time=2 expansions=20000 memory_mb=512"
 RUN_WALL_S = 20.0  # a run's wall bound: its query is limited to 2 s, loading to what is left
 MEMORY_BYTES = 2 << 30  # address-space cap of each run (not under --no-rlimit: ASan needs more)
-RESULT = re.compile(r"^result \S+ (solved cost=\S+ plan=[0-9,]*|unsolvable|limit|failed)( |$)")
+# an ID is any run of bytes C's isspace does not stop at (\x1c-\x1f, say, are inside one)
+RESULT = re.compile(r"^result [^ \t\n\v\f\r]+ (solved cost=[0-9.e+-]+ plan=[0-9,]*|unsolvable|limit|failed)( |$)")
 EDGE_TOKENS = ["", "-1", "0", "1", "2", "-0", "+1", "1x", "x", "0x1", "1e-320", "1e-400", "1e308", "1e400", "nan",
                "inf", "-inf", "4294967296", "2147483647", "2147483648", "9223372036854775807",
                "99999999999999999999999", "1.5", ".", "e5", "ff", "FF", "f" * 40, "\x00", "é", "end"]
@@ -228,7 +229,10 @@ def check_run(binary: str, task_text: str, stdin: str, rlimit: bool) -> tuple:
                                timeout=RUN_WALL_S, preexec_fn=_limit_memory if rlimit else None)
         except subprocess.TimeoutExpired:
             return ("hang", f"no exit within {RUN_WALL_S:g} s"), "", []
-    out = p.stdout.decode(errors="replace").splitlines()
+    # lines as the protocol has them: split at "\n" only (str.splitlines also splits at \x1c-\x1e, \x85, ...)
+    out = p.stdout.decode(errors="replace").split("\n")
+    if out and out[-1] == "":
+        out.pop()
     first = out[0] if out else ""
     if p.returncode < 0:
         return ("signal", f"killed by signal {-p.returncode}"), first, []

@@ -68,3 +68,5 @@ def test_a_hang_is_reported(sources, tmp_path, monkeypatch):
 def test_framing_matches_the_line_protocol():
     replies = fuzz_planner.expected_replies(b"ping\nbogus\n\nquery 4 x\nstates 1\nend\nquery\nquery 5\n1\nquit\nping\n")
     assert replies == ["pong", "error", "result 4", "error"]  # query 5 never ends: the input closes inside it
+    # bytes such as \x1d are no space to the planner (C's isspace): they stay inside the ID
+    assert fuzz_planner.expected_replies(b"query 1\x1dm\nstates 1\n1\nend\n") == ["result 1\x1dm"]
