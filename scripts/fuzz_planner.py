@@ -169,12 +169,16 @@ class Summary:
     failures: list = field(default_factory=list)  # (run, kind, detail)
     seconds: float = 0.0
 
+    def kinds(self) -> collections.Counter:
+        """Failures by kind; deaths by signal by their number."""
+        return collections.Counter(k if k != "signal" else f"signal {d.split()[-1]}" for _, k, d in self.failures)
+
     def lines(self) -> list:
         out = [f"runs {self.runs} in {self.seconds:.0f} s: task file mutated in {self.task_mutated}, "
                f"query mutated in {self.query_mutated}",
                f"task files refused (status 2, one 'error' line) {self.refused}, loaded {self.loaded}",
                "answers: " + ", ".join(f"{k} {v}" for k, v in sorted(self.answers.items())),
-               f"failures: {len(self.failures)}"]
+               f"failures: {len(self.failures)}" + "".join(f", {k} {n}" for k, n in sorted(self.kinds().items()))]
         out += [f"  run {r}: {kind}: {detail}" for r, kind, detail in self.failures[:20]]
         return out
 
