@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Benchmark: conformant problems whose initial belief has 10^10 to 10^11 states
-(the corridors of tests/test_huge_beliefs.py: a oneof over 4 bombs and n-1 cells
-whose atom is unknown), each also with the unknown atoms made known false (|B0| = 4),
+(tests/test_huge_beliefs.py: the corridors, a oneof over 4 bombs and n-1 cells whose
+atom is unknown; the slide, 4 possible starts and n-1 possibly slippery cells), each also
+with the unknown atoms made known false (|B0| = 4),
 through ``proassist conformant --json`` in a process of its own, timed from outside.
 Prints a table (docs/native-planner.md, "Huge initial beliefs"); asserts nothing.
 
@@ -22,7 +23,7 @@ import time
 
 REPO = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "tests"))
-from test_huge_beliefs import corridor  # noqa: E402  (the domains the tests check)
+from test_huge_beliefs import corridor, slide  # noqa: E402  (the domains the tests check)
 
 
 def run(proassist: str, domain: str, problem: str, mode: str, time_limit: float) -> tuple:
@@ -49,9 +50,9 @@ def main(argv=None) -> int:
     print(f"# {time.strftime('%Y-%m-%d %H:%M %Z')}, {args.proassist}, limit {args.time_limit:g} s")
     print(f"{'shape':6} {'cells':>5} {'belief':>8} {'mode':11} | {'status':>10} {'cost':>5} {'wall s':>7} "
           f"{'plan s':>7} {'rounds':>6} {'sample':>6} | validation")
-    for shape in ("slip", "dusty"):
+    for shape in ("slip", "dusty", "slide"):
         for n in map(int, args.cells.split(",")):
-            domain, problem = corridor(shape, n)
+            domain, problem = slide(n) if shape == "slide" else corridor(shape, n)
             known = re.sub(r"\(unknown \((slippery|dusty) c\d+\)\)", "", problem)  # those atoms false
             for variant, prob in (("", problem), ("known", known)):
                 for mode in ("optimal", "satisficing"):

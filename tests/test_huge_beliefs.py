@@ -18,7 +18,10 @@ from click.testing import CliRunner
 
 from proassist.belief.initial import InitialBelief
 from proassist.cli import main
+from proassist.ground.conformant import ground_conformant
 from proassist.ground.grounder import GroundInit
+from proassist.ground.task import mask_of
+from proassist.pddl.loader import load_conformant
 from proassist.planners import Limits, make_planner
 from proassist.planners.native.planner import NativePlanner
 from test_native_planner import random_task, simulate_ok
@@ -105,11 +108,11 @@ def test_without_sanding_the_huge_belief_is_proved_unsolvable(tmp_path):
     assert json.loads(r.stdout)["status"] == "unsolvable"
 
 
-def test_a_limit_reached_on_a_huge_belief_is_the_users_time_limit(tmp_path):
-    # moves that read every cell (the robot's start is one of 4 cells), 33 slippery cells that
-    # can be sanded from anywhere: A* on max-over-states h_max orders the sandings every way
-    # and cannot finish; it must use the 4 s it was given and say that time ran out
-    n = 34
+def slide(n: int = CELLS) -> tuple:
+    """A row of n cells; the robot starts in one of the first 4 (a oneof) and must reach the
+    last; any cell but the last may be slippery (unknown), and a move right ("right": every
+    cell's move at once, conditional on being there) does nothing from a slippery cell;
+    "sand" makes any cell safe from anywhere."""
     cells = [f"c{i}" for i in range(n)]
     domain = """(define (domain slide) (:requirements :typing :conditional-effects)
  (:types cell) (:predicates (at ?c - cell) (slippery ?c - cell) (next ?a ?b - cell))
@@ -122,6 +125,14 @@ def test_a_limit_reached_on_a_huge_belief_is_the_users_time_limit(tmp_path):
   {" ".join(f"(unknown (slippery c{i}))" for i in range(n - 1))})
  (:goal (at c{n - 1})))
 """
+    return domain, problem
+
+
+def test_a_limit_reached_on_a_huge_belief_is_the_users_time_limit(tmp_path):
+    # every move reads every cell, and any of 33 cells can be sanded at any time: A* on
+    # max-over-states h_max orders the sandings every way and cannot finish; it must use
+    # the 4 s it was given and say that time ran out
+    domain, problem = slide()
     r, wall = conformant(tmp_path, domain, problem, "--time-limit", "4")
     assert r.exit_code == 3, r.output
     rec = json.loads(r.stdout)
@@ -161,3 +172,30 @@ def test_case_splitting_agrees_with_trying_every_combination(seed):
                 assert simulate_ok(task, states, x.plan) and simulate_ok(task, states, y.plan)
                 if mode == "optimal":
                     assert x.cost == y.cost and (not r.solved or r.cost == x.cost)
+
+
+def test_a_plan_the_validator_cannot_factor_holds_on_sampled_states(tmp_path):
+    # the slide's satisficing plan: every move reads every cell, so the validator's factored
+    # check would need all 4 * 2^33 worlds and leaves the plan to the planner's own check. Run
+    # it here, with the ground task's Python semantics, from every start with no slippery cell,
+    # one, all, and 2,000 random states of B0
+    domain, problem = slide()
+    (tmp_path / "d.pddl").write_text(domain)
+    (tmp_path / "p.pddl").write_text(problem)
+    ct = ground_conformant(load_conformant(str(tmp_path / "d.pddl"), str(tmp_path / "p.pddl")))
+    init = InitialBelief(ct.init)
+    assert init.size == 4 * 2**33
+    with make_planner("native", ct.task, Limits(time_s=60), mode="satisficing", workers=1) as nat:
+        res = nat.solve_init(init)
+    assert res.solved
+    base = init.init.fixed & ~mask_of(init.init.free)
+    comps = init.components  # the oneof over the start first, then one per cell
+    starts = next(c for c in comps if len(c) == 4)
+    cells = [c for c in comps if len(c) == 2]
+    slippery = [max(c) for c in cells]
+    states = {base | s for s in starts} | {base | s | m for s in starts for m in slippery}
+    states |= {base | s | sum(slippery) for s in starts}
+    rng = random.Random(11)
+    for _ in range(2000):
+        states.add(base | rng.choice(starts) | sum(rng.choice(c) for c in cells))
+    assert simulate_ok(ct.task, states, res.plan)

@@ -8,28 +8,22 @@ namespace {
 
 [[noreturn]] void refuse(const std::string& msg) { throw QueryError(msg); }
 
-long option_count(const std::string& v, const char* what, long max = MAX_OPTION) {
+// parse() (a parser of fields.hpp), its error the query's.
+template <class Parse>
+auto checked(Parse parse) {
     try {
-        return parse_count(v, max, what);
+        return parse();
     } catch (const FieldError& e) {
         refuse(e.what());
     }
+}
+
+long count(const std::string& field, const char* what, long max = MAX_COUNT) {
+    return checked([&] { return parse_count(field, max, what); });
 }
 
 std::vector<Word> mask(const std::string& field, int W, int nfluents) {
-    try {
-        return parse_mask(field, W, nfluents);
-    } catch (const FieldError& e) {
-        refuse(e.what());
-    }
-}
-
-long count(const std::string& field, const char* what) {
-    try {
-        return parse_count(field, MAX_COUNT, what);
-    } catch (const FieldError& e) {
-        refuse(e.what());
-    }
+    return checked([&] { return parse_mask(field, W, nfluents); });
 }
 
 }  // namespace
@@ -44,14 +38,10 @@ void read_options(const std::vector<std::string>& fields, Query& q) {
             else if (v == "satisficing") q.mode = Mode::Satisficing;
             else refuse("unknown mode " + quoted(v));
         } else if (k == "time") {
-            try {
-                q.limits.time_s = parse_number(v, "a time");
-            } catch (const FieldError& e) {
-                refuse(e.what());
-            }
-        } else if (k == "expansions") q.limits.expansions = option_count(v, "an expansion limit");
-        else if (k == "beliefs") q.limits.beliefs = option_count(v, "a belief limit");
-        else if (k == "memory_mb") q.limits.memory_mb = option_count(v, "a memory limit", MAX_MEMORY_MB);
+            q.limits.time_s = checked([&] { return parse_number(v, "a time"); });
+        } else if (k == "expansions") q.limits.expansions = count(v, "an expansion limit", MAX_OPTION);
+        else if (k == "beliefs") q.limits.beliefs = count(v, "a belief limit", MAX_OPTION);
+        else if (k == "memory_mb") q.limits.memory_mb = count(v, "a memory limit", MAX_MEMORY_MB);
         else if (k == "debug") {
             if (v != "crash" && v != "hang" && v != "split") refuse("unknown debug value " + quoted(v));
             q.debug = v;

@@ -46,30 +46,23 @@ struct Reader {
         if (pos >= fields.size()) fail(std::string("expected ") + what + " after " + quoted(fields[pos - 1]));
         return fields[pos++];
     }
-    long count(const char* what, long max = MAX_COUNT) {
+    // The next field through parse (fields.hpp), its error given this line.
+    template <class Parse>
+    auto next(const char* what, Parse parse) {
         const std::string& f = field(what);
         try {
-            return parse_count(f, max, what);
+            return parse(f);
         } catch (const FieldError& e) {
             fail(e.what());
         }
+    }
+    long count(const char* what, long max = MAX_COUNT) {
+        return next(what, [&](const std::string& f) { return parse_count(f, max, what); });
     }
     std::vector<Word> mask(const Task& t) {
-        const std::string& f = field("a hex mask");
-        try {
-            return parse_mask(f, t.W, t.nfluents);
-        } catch (const FieldError& e) {
-            fail(e.what());
-        }
+        return next("a hex mask", [&](const std::string& f) { return parse_mask(f, t.W, t.nfluents); });
     }
-    double cost() {
-        const std::string& f = field("a cost");
-        try {
-            return parse_cost(f);
-        } catch (const FieldError& e) {
-            fail(e.what());
-        }
-    }
+    double cost() { return next("a cost", parse_cost); }
     void end_of_line() const {
         if (pos < fields.size()) fail("unexpected " + quoted(fields[pos]) + " at the end of the line");
     }
