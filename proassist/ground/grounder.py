@@ -9,7 +9,7 @@ from dataclasses import dataclass
 from ..pddl import ast
 from ..pddl.errors import PDDLError
 from ..pddl.walk import effect_predicates, formula_atoms
-from .instantiate import GroundingContext, dnf_of, ground_effects, ground_formula, to_dnf
+from .instantiate import GroundingContext, condition_of, ground_effects, ground_formula, to_dnf
 from .reachability import Reachability, Schema
 from .task import GroundAction
 
@@ -85,7 +85,7 @@ class Grounding:
         out = []
         for args in self.bindings[key]:
             b = dict(zip(s.names, args))
-            pre = dnf_of(s.action.precondition, b, self.ctx)
+            pre = condition_of(s.action.precondition, b, self.ctx)
             if not pre:
                 continue
             effects, cost = ground_effects(s.action.effect, b, self.ctx, s.action)
@@ -93,8 +93,8 @@ class Grounding:
             out.append((args, GroundAction(name, pre, effects, 1.0 if unit_cost else cost)))
         return out
 
-    def condition(self, f) -> tuple:
-        return dnf_of(f, {}, self.ctx)
+    def condition(self, f):
+        return condition_of(f, {}, self.ctx)
 
     # --------------------------------------------------------------- inits
     def init(self, init: ast.Init) -> GroundInit:

@@ -2,7 +2,8 @@
 
 Atoms of static predicates are decided here (they are the same in every state);
 atoms that relaxed reachability never makes true are false. What is left becomes
-a condition in DNF (see task.py) or a list of conditional effects.
+a condition in DNF (see task.py) — or a Formula (formula.py) when its DNF has more
+than DNF_CAP terms — or a list of conditional effects.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ import itertools
 
 from ..pddl import ast
 from ..pddl.errors import PDDLError
+from .formula import Formula, compile_formula, conjoin_formulas
 from .nondet import NOTHING, OneOf, Sets, Unknown, When, all_of
 from .task import CondEffect
 
@@ -92,18 +94,77 @@ def _combine(conj: bool, parts):
     return ("and" if conj else "or", tuple(out))
 
 
+class _TooLarge(Exception):
+    """The DNF being built has more than DNF_CAP terms."""
+
+
 def to_dnf(g, where=None) -> tuple:
-    """A ground formula as a tuple of (pos, neg) mask pairs (no contradictory terms)."""
-    terms = _dnf(g, where)
+    """A ground formula as a tuple of (pos, neg) mask pairs (no contradictory terms);
+    a PDDLError at ``where`` if that needs more than DNF_CAP terms."""
+    try:
+        return _dnf_tuple(g)
+    except _TooLarge:
+        file, line, col = where or ("<grounding>", 0, 0)
+        raise PDDLError(f"condition too complex: its DNF exceeds {DNF_CAP} terms", file, line, col) from None
+
+
+def condition(g):
+    """A ground formula as a condition: its DNF if that has at most DNF_CAP terms, else a
+    Formula (so nothing is ever expanded past the cap); True/False fold to TRUE/FALSE_DNF."""
+    if not _read_once_and_large(g):
+        try:
+            return _dnf_tuple(g)
+        except _TooLarge:
+            pass
+    return _as_condition(compile_formula(g))
+
+
+def _as_condition(f):
+    """A Formula, or TRUE/FALSE_DNF for a formula that folded to a constant."""
+    return ((0, 0),) if f is True else () if f is False else f
+
+
+def _read_once_and_large(g) -> bool:
+    """Whether no fluent occurs twice in ``g`` and its DNF has more than DNF_CAP terms,
+    which then is known without building it: over disjoint fluents no term absorbs or
+    contradicts another, so an and has the product of its parts' term counts and an or
+    their sum. (Other formulas are expanded until the cap is passed.)"""
+    if g is True or g is False or g[0] == "lit" or all(p[0] == "lit" for p in g[1]):
+        return False  # a term or a clause: at most as many terms as literals
+    size, _, once = _terms_bound(g)
+    return once and size > DNF_CAP
+
+
+def _terms_bound(g) -> tuple:
+    """(the DNF's term count if no fluent occurs twice, else a bound, capped at DNF_CAP + 1;
+    the fluents read; whether none occurs twice)."""
+    if g[0] == "lit":
+        return 1, 1 << g[1], True
+    conj = g[0] == "and"
+    size, read, once = int(conj), 0, True
+    for p in g[1]:
+        n, m, o = _terms_bound(p)
+        once = once and o and not read & m
+        read |= m
+        size = min(size * n if conj else size + n, DNF_CAP + 1)
+    return size, read, once
+
+
+def _dnf_tuple(g) -> tuple:
+    terms = _dnf(g)
     terms = sorted(set(terms), key=lambda t: (bin(t[0] | t[1]).count("1"), t))
     kept = []
     for pos, neg in terms:  # absorption: drop terms implied by a smaller one
         if not any((p & pos) == p and (n & neg) == n for p, n in kept):
             kept.append((pos, neg))
+    if len(kept) > DNF_CAP:
+        raise _TooLarge
     return tuple(kept)
 
 
-def _dnf(g, where) -> list:
+def _dnf(g) -> list:
+    """The terms (duplicates possible); _TooLarge as soon as a conjunction's distinct
+    terms, or a disjunction's terms, exceed the cap."""
     if g is True:
         return [(0, 0)]
     if g is False:
@@ -115,30 +176,37 @@ def _dnf(g, where) -> list:
     if kind == "or":
         out = []
         for p in g[1]:
-            out.extend(_dnf(p, where))
+            out.extend(_dnf(p))
+            if len(out) > DNF_CAP and len(set(out)) > DNF_CAP:
+                raise _TooLarge
         return out
     acc = [(0, 0)]
     for p in g[1]:
-        nxt = []
-        for pos2, neg2 in _dnf(p, where):
+        nxt = set()
+        for pos2, neg2 in _dnf(p):
             for pos1, neg1 in acc:
                 pos, neg = pos1 | pos2, neg1 | neg2
                 if not pos & neg:
-                    nxt.append((pos, neg))
-        acc = list(set(nxt))
-        if len(acc) > DNF_CAP:
-            file, line, col = where or ("<grounding>", 0, 0)
-            raise PDDLError(f"condition too complex: its DNF exceeds {DNF_CAP} terms", file, line, col)
+                    nxt.add((pos, neg))
+            if len(nxt) > DNF_CAP:
+                raise _TooLarge
+        acc = list(nxt)
         if not acc:
             return []
     return acc
 
 
-def dnf_of(f, binding: dict, ctx: GroundingContext) -> tuple:
-    return to_dnf(ground_formula(f, binding, ctx), getattr(f, "loc", None))
+def condition_of(f, binding: dict, ctx: GroundingContext):
+    """A lifted formula under ``binding`` as a condition (DNF or Formula)."""
+    return condition(ground_formula(f, binding, ctx))
 
 
-def conjoin(a: tuple, b: tuple) -> tuple:
+def conjoin(a, b):
+    """a and b, conditions (DNF or Formula)."""
+    if a.__class__ is Formula or b.__class__ is Formula:
+        if a == ((0, 0),):
+            return b
+        return a if b == ((0, 0),) else _as_condition(conjoin_formulas(a, b))
     out = []
     for p1, n1 in a:
         for p2, n2 in b:
@@ -150,12 +218,14 @@ def conjoin(a: tuple, b: tuple) -> tuple:
 # ------------------------------------------------------------ ground effects
 def ground_effects(eff, binding: dict, ctx: GroundingContext, action: ast.Action) -> tuple:
     """Deterministic effect -> (tuple of CondEffect, cost)."""
-    groups: dict = {}
+    groups: dict = {}  # a DNF term or a Formula -> [adds, deletes]
     cost = [0.0]
     _collect(eff, binding, ctx, ((0, 0),), groups, cost, action, top=True)
-    effects = tuple(
-        CondEffect(pos, neg, add, dele) for (pos, neg), (add, dele) in sorted(groups.items()) if add or dele
-    )
+    terms = sorted((k, v) for k, v in groups.items() if k.__class__ is tuple)
+    effects = tuple(CondEffect(pos, neg, add, dele) for (pos, neg), (add, dele) in terms if add or dele)
+    # one effect per formula condition, never split into its DNF's terms; in grounding order
+    effects += tuple(CondEffect(0, 0, add, dele, f) for f, (add, dele) in groups.items()
+                     if f.__class__ is Formula and (add or dele))
     return effects, cost[0]
 
 
@@ -168,11 +238,11 @@ def _collect(eff, binding, ctx, cond, groups, cost, action, top):
         idx = ctx.index.get(key)
         if idx is None:
             return  # deleting an atom that is never true / adding under an impossible condition
-        for term in cond:
+        for term in (cond,) if cond.__class__ is Formula else cond:
             slot = groups.setdefault(term, [0, 0])
             slot[0 if isinstance(eff, ast.Add) else 1] |= 1 << idx
     elif isinstance(eff, ast.When):
-        c = conjoin(cond, dnf_of(eff.cond, binding, ctx))
+        c = conjoin(cond, condition_of(eff.cond, binding, ctx))
         if c:
             _collect(eff.effect, binding, ctx, c, groups, cost, action, False)
     elif isinstance(eff, ast.EForall):
@@ -221,10 +291,10 @@ def ground_nondet(eff, binding: dict, ctx: GroundingContext):
     if isinstance(eff, ast.OneOf):
         return OneOf(tuple(ground_nondet(e, binding, ctx) for e in eff.parts))
     if isinstance(eff, ast.When):
-        dnf = dnf_of(eff.cond, binding, ctx)
-        if not dnf:
+        cond = condition_of(eff.cond, binding, ctx)
+        if cond == ():
             return NOTHING
-        return When(dnf, ground_nondet(eff.effect, binding, ctx))
+        return When(cond, ground_nondet(eff.effect, binding, ctx))
     if isinstance(eff, ast.EForall):
         return all_of([ground_nondet(eff.effect, b, ctx) for b in ctx.bindings(eff.params, binding)])
     if isinstance(eff, ast.Increase):

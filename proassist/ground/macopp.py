@@ -10,7 +10,7 @@ from ..pddl.errors import PDDLError
 from ..pddl.loader import MacoppModel
 from ..pddl.walk import declares_costs
 from .grounder import Grounding, GroundInit, bind_variant, make_schemas
-from .instantiate import dnf_of, ground_formula, ground_nondet
+from .instantiate import condition_of, ground_formula, ground_nondet
 from .task import GroundAction, Task, mask_of
 
 FULL, NULL, TOKEN, VARIANT = "full", "none", "token", "variant"
@@ -26,7 +26,7 @@ class RobotAction:
     action: GroundAction
     view: str  # FULL, NULL, TOKEN or VARIANT
     token: str | None = None
-    variant_pre: tuple | None = None  # DNF filter on H's belief
+    variant_pre: object = None  # a condition (DNF or Formula) filtering H's belief
     variant_effect: object | None = None  # H's effect tree (nondet.py)
     observe: int = 0
 
@@ -41,7 +41,7 @@ class GroundInstance:
     robot: list  # of RobotAction
     init_state: int  # the true initial state I
     human_init: GroundInit  # H's initial belief B0, as constraints
-    robot_goal: tuple | None  # DNF, or None
+    robot_goal: object  # a condition (DNF or Formula), or None
     robot_has_costs: bool = False
     by_token: dict = field(default_factory=dict)  # ground token -> robot action indices
 
@@ -85,7 +85,7 @@ def _perceived(a: ast.Action, ga: GroundAction, b: dict, variant, g: Grounding) 
         return RobotAction(
             ga,
             VARIANT,
-            variant_pre=dnf_of(variant.precondition, b, g.ctx),
+            variant_pre=condition_of(variant.precondition, b, g.ctx),
             variant_effect=ground_nondet(variant.effect, b, g.ctx),
             observe=observe,
         )

@@ -38,7 +38,7 @@ class Unknown:
 
 @dataclass(frozen=True, slots=True)
 class When:
-    cond: tuple  # DNF
+    cond: object  # a condition: DNF or Formula
     effect: object
 
     def outcomes(self, s: int) -> list:

@@ -3,6 +3,8 @@
 A state is an int whose bit i is fluent i. A condition in disjunctive normal
 form is a tuple of ``(pos, neg)`` mask pairs: it holds in s when some pair has
 ``s & pos == pos`` and ``s & neg == 0``. ``TRUE_DNF`` is the empty conjunction.
+A condition whose DNF would be too large is a ``Formula`` instead (formula.py);
+``holds`` reads either.
 Conditional effects read the state before the action; deletes apply before adds.
 """
 
@@ -10,12 +12,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from .formula import Formula
+
 TRUE_DNF = ((0, 0),)
 FALSE_DNF = ()
 
 
-def holds(dnf: tuple, s: int) -> bool:
-    for pos, neg in dnf:
+def holds(cond, s: int) -> bool:
+    if cond.__class__ is Formula:
+        return cond.holds(s)
+    for pos, neg in cond:
         if s & pos == pos and not s & neg:
             return True
     return False
@@ -27,12 +33,13 @@ class CondEffect:
     cond_neg: int
     add: int
     delete: int
+    cond: Formula | None = None  # if set, the condition (cond_pos and cond_neg are 0)
 
 
 @dataclass(slots=True)
 class GroundAction:
     name: str  # "(load-truck p1 t1 s0)"
-    pre: tuple  # DNF
+    pre: tuple | Formula  # DNF, or a Formula
     effects: tuple  # of CondEffect
     cost: float = 1.0
 
@@ -43,7 +50,7 @@ class GroundAction:
         """Γ(s, a) for a state where the action is applicable."""
         add = dele = 0
         for e in self.effects:
-            if s & e.cond_pos == e.cond_pos and not s & e.cond_neg:
+            if s & e.cond_pos == e.cond_pos and not s & e.cond_neg and (e.cond is None or e.cond.holds(s)):
                 add |= e.add
                 dele |= e.delete
         return (s & ~dele) | add
@@ -60,7 +67,7 @@ class Task:
     fluents: list  # index -> atom text "(at p1 s0)"
     atoms: list  # index -> (pred, args)
     actions: list  # of GroundAction
-    goal: tuple  # DNF
+    goal: tuple | Formula  # DNF, or a Formula
     static_facts: tuple = ()  # atoms (pred, args)
     has_costs: bool = False
     index: dict = field(default_factory=dict)  # (pred, args) -> fluent index

@@ -16,6 +16,7 @@ import time
 from abc import ABC, abstractmethod
 
 from ..belief.errors import BeliefTooLarge
+from ..ground.formula import condition_mask
 from ..ground.task import Task, mask_of
 from .base import FAILED, Limits, PlanResult
 from .plan_check import product_states
@@ -24,10 +25,7 @@ from .world_merge import WorldMerge, read_mask
 
 
 def relevant_mask(task: Task) -> int:
-    m = read_mask(task)
-    for pos, neg in task.goal:
-        m |= pos | neg
-    return m
+    return read_mask(task) | condition_mask(task.goal)
 
 
 class ConformantPlanner(ABC):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from ..ground.formula import condition_mask
 from ..ground.task import Task
 
 
@@ -9,10 +10,11 @@ def read_mask(task: Task) -> int:
     """The fluents some precondition or effect condition reads."""
     m = 0
     for a in task.actions:
-        for pos, neg in a.pre:
-            m |= pos | neg
+        m |= condition_mask(a.pre)
         for e in a.effects:
             m |= e.cond_pos | e.cond_neg
+            if e.cond is not None:
+                m |= e.cond.mask
     return m
 
 
@@ -31,7 +33,8 @@ class WorldMerge:
 
     def __init__(self, task: Task):
         pos = neg = 0
-        if len(task.goal) == 1:  # a disjunctive goal may be reached by different disjuncts
+        # a disjunctive goal (a DNF of several terms, a formula) may be reached by different disjuncts
+        if task.goal.__class__ is tuple and len(task.goal) == 1:
             read = read_mask(task)
             pos, neg = task.goal[0]
             pos, neg = pos & ~read & ~neg, neg & ~read & ~pos

@@ -38,7 +38,7 @@ def cff_compatible(domain_path: str, problem_path: str, mode: str = "satisficing
         sys.stderr.write(f"{exc if isinstance(exc, InputError) else 'input nested too deeply'}\n")
         return 1
     goal = ct.task.goal
-    if not goal or (0, 0) in goal:  # static facts decided it, as Conformant-FF's simplification does
+    if goal in ((), ((0, 0),)):  # static facts decided it, as Conformant-FF's simplification does
         sys.stdout.write(format_goal_simplified(bool(goal)))
         return 1
     with make_planner("native", ct.task, Limits(time_s=time_limit), mode=mode, workers=1) as planner:
