@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from .base import FAILED, LIMIT, SOLVED, UNSOLVABLE, Limits, PlanResult
 from .interface import ConformantPlanner
-from .registry import DEFAULT_PLANNER, PLANNERS, Capabilities, capabilities, make_planner
+from .registry import DEFAULT_PLANNER, PLANNERS, Capabilities, PlannerUnsupported, capabilities, make_planner
 
 __all__ = [
     "ConformantPlanner", "Limits", "PlanResult", "SOLVED", "UNSOLVABLE", "LIMIT", "FAILED",
-    "PLANNERS", "DEFAULT_PLANNER", "Capabilities", "capabilities", "make_planner",
+    "PLANNERS", "DEFAULT_PLANNER", "Capabilities", "PlannerUnsupported", "capabilities", "make_planner",
 ]

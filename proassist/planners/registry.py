@@ -6,6 +6,9 @@ from __future__ import annotations
 import importlib
 from dataclasses import dataclass
 
+from ..ground.formula import has_formulas
+from ..ground.instantiate import DNF_CAP
+from ..pddl.errors import InputError
 from .base import Limits
 
 
@@ -15,6 +18,13 @@ class Capabilities:
     beliefs: tuple  # "states": listed beliefs; "product": initial beliefs as independent components
     reads: str  # what the backend is given: the ground task, or PDDL it re-grounds itself
     parallel: bool  # answers a batch of queries at once (solve_many over a process pool)
+    # None: it plans with conditions of any size; else why it needs each condition as a small
+    # DNF (tasks where one is a Formula, ground/formula.py, are refused with this reason)
+    needs_small_dnf: str | None = None
+
+
+class PlannerUnsupported(InputError):
+    """The task has something the chosen planner cannot plan with (exit code 2)."""
 
 
 @dataclass(frozen=True)
@@ -40,7 +50,8 @@ BACKENDS = {b.name: b for b in (
              "satisficing": Capabilities(False, ("states", "product"), _TASK, True)}),
     Backend("reference", "the small optimal A* in Python and planner/pyext, the oracle the others are tested against",
             "proassist.planners.reference.planner:ReferencePlanner",
-            {"optimal": Capabilities(True, ("states",), _TASK, False)}),
+            {"optimal": Capabilities(True, ("states",), _TASK, False, needs_small_dnf=(
+                "its heuristics read each precondition, effect condition and goal as a DNF"))}),
     Backend("cff", "a Conformant-FF binary the user supplies (docs/cff-backend.md)",
             "proassist.planners.cff.planner:CffPlanner",
             {"satisficing": Capabilities(False, ("states", "product"), "PDDL in Conformant-FF's dialect", True)}),
@@ -59,11 +70,21 @@ def capabilities(name: str, mode: str | None = None) -> Capabilities:
     return backend(name).capabilities(mode)
 
 
+def check_supported(name: str, task, mode: str | None = None) -> None:
+    """PlannerUnsupported unless planner ``name`` can plan with ``task``'s conditions."""
+    reason = capabilities(name, mode).needs_small_dnf
+    if reason is not None and has_formulas(task):
+        raise PlannerUnsupported(
+            f"the {name} planner needs conditions with a small DNF ({reason}), but this task has a "
+            f"condition whose DNF exceeds {DNF_CAP} terms; use --planner native")
+
+
 def make_planner(name: str, task, limits: Limits = Limits(), model=None, **options):
     """The planner called ``name`` for ``task``. ``model`` is the lifted conformant
     model the task was ground from (a ``ConformantModel``: H's domain, and the problem
     for objects and goal); only backends that read PDDL (cff) use it."""
     b = backend(name)
+    check_supported(name, task, options.get("mode"))
     module, _, cls = b.where.partition(":")
     planner_cls = getattr(importlib.import_module(module), cls)
     if b.capabilities().reads != _TASK:

@@ -10,6 +10,7 @@ from ..belief.initial import InitialBelief
 from ..ground.conformant import ground_conformant
 from ..pddl.loader import load_conformant
 from ..planners import SOLVED, make_planner
+from ..planners.registry import check_supported
 from ..validate.conformant import validate_conformant
 from .config import ConformantConfig
 
@@ -27,6 +28,7 @@ def run_conformant(domain_path: str, problem_path: str, config: ConformantConfig
     planner, max_belief = config.planner.planner, config.max_belief
     model = load_conformant(domain_path, problem_path)
     ct = ground_conformant(model)
+    check_supported(planner, ct.task, config.planner.mode)  # before B0: a refusal needs no belief
     init = InitialBelief(ct.init, max_belief)  # components only: B0 is listed where a planner needs it
     with make_planner(planner, ct.task, config.limits(memory_capped), model=model, **config.planner.options()) as p:
         result = p.solve_init(init)

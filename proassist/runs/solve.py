@@ -15,6 +15,7 @@ from ..belief.update import learned, replay
 from ..ground.macopp import ground_macopp
 from ..pddl.loader import ConformantModel, load_macopp
 from ..planners import SOLVED, UNSOLVABLE, make_planner
+from ..planners.registry import check_supported
 from ..search.evaluation import NodeEvaluator
 from ..search.exact import ExactSearch
 from ..search.expansion import Expander
@@ -70,6 +71,7 @@ class SolveSession:
         self.planner_name = config.planner.planner
         self.model = load_macopp(problem, robot_domain, human_domain)
         self.inst = ground_macopp(self.model)
+        check_supported(self.planner_name, self.inst.task, config.planner.mode)  # before B0 is listed
         self.b0 = InitialBelief(self.inst.human_init, config.max_belief).states()
         self.warnings = []
         if self.inst.init_state not in self.b0:

@@ -29,6 +29,7 @@ import time
 from ...ground.task import holds
 from ..base import INF, LIMIT, SOLVED, UNSOLVABLE, DeadlineReached, Limits, PlanResult
 from ..interface import ConformantPlanner
+from ..registry import check_supported
 from .belief_landmarks import landmark_bound
 from .belief_pdb import PatternBound
 from .belief_space import belief_space
@@ -81,6 +82,7 @@ class ReferencePlanner(ConformantPlanner):
 
     def __init__(self, task, limits: Limits = Limits(), heuristic: str = "hstar",
                  symmetry: bool = True):
+        check_supported(self.name, task)  # before any heuristic reads the conditions
         super().__init__(task, limits)
         self.h = HStar(task) if heuristic == "hstar" else HMax(task)
         self.lmcut = self.h.lmcut if heuristic == "hstar" else None
