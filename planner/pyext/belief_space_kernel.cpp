@@ -155,14 +155,14 @@ struct Space {
 
     bool applicable(const Action& act, const std::vector<std::uint32_t>& b, const Words& known_true,
                     const Words& some_true) const {
-        if (act.pre.size() == 1) {  // one conjunction: it holds in every state iff on what is known
-            const Term& c = act.pre[0];
+        if (act.pre.dnf.size() == 1) {  // one conjunction: it holds in every state iff on what is known
+            const Term& c = act.pre.dnf[0];
             for (int w = 0; w < words; ++w)
                 if ((c.pos[w] & ~known_true[w]) || (c.neg[w] & some_true[w])) return false;
             return true;
         }
         for (std::uint32_t k : b)
-            if (!pa::dnf_holds(act.pre, state(k), words)) return false;
+            if (!pa::dnf_holds(act.pre.dnf, state(k), words)) return false;
         return true;
     }
 

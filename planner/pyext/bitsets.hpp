@@ -58,7 +58,7 @@ inline bool read_actions(PyObject* seq, std::vector<Action>& out, int words, int
     auto w = [&](PyObject* x, Words& m) { return read_words(x, m, words, nbytes); };
     return read_seq(seq, out, "actions", [&](PyObject* item, Action& act) {
         PyObject *pre, *effects;
-        return PyArg_ParseTuple(item, "OO", &pre, &effects) && read_dnf(pre, act.pre, words, nbytes) &&
+        return PyArg_ParseTuple(item, "OO", &pre, &effects) && read_dnf(pre, act.pre.dnf, words, nbytes) &&
                read_seq(effects, act.effects, "effects", [&](PyObject* e, Effect& eff) {
                    PyObject *cp, *cn, *ad, *de;
                    return PyArg_ParseTuple(e, "OOOO", &cp, &cn, &ad, &de) && w(cp, eff.cpos) &&

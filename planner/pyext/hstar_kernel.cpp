@@ -60,7 +60,7 @@ struct Explorer {
                 work += static_cast<long long>(actions.size());
                 std::copy(s, s + words, cur.begin());  // (met grows below)
                 for (std::size_t a = 0; a < actions.size(); ++a) {
-                    if (!pa::dnf_holds(actions[a].pre, cur.data(), words)) continue;
+                    if (!pa::dnf_holds(actions[a].pre.dnf, cur.data(), words)) continue;
                     work += 4;
                     pa::apply_action(actions[a], cur.data(), next.data(), words);
                     int before = met.size(), t = met.intern(next.data());

@@ -276,7 +276,7 @@ private:
         int W = task_.W;
         const int* ids = table.ids(node);
         for (int i = 0; i < n; ++i)
-            if (!dnf_holds(act.pre, store_.get(ids[i]), W)) return false;
+            if (!holds(act.pre, store_.get(ids[i]), W)) return false;
         out.resize(n);
         buf_.resize(W);
         for (int i = 0; i < n; ++i) {

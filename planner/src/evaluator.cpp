@@ -17,7 +17,7 @@ void Evaluator::grow() {
 
 bool Evaluator::goal(int id) {
     grow();
-    if (goal_[id] < 0) goal_[id] = dnf_holds(task_.goal, store_.get(id), task_.W) ? 1 : 0;
+    if (goal_[id] < 0) goal_[id] = holds(task_.goal, store_.get(id), task_.W) ? 1 : 0;
     return goal_[id];
 }
 

@@ -7,10 +7,14 @@
 // many states once, which is what makes shared actions cheap; its helpful
 // actions are those applicable in the belief that start it. A fluent that some
 // condition needs false gets a fact of its own, "not p", reached by deleting p
-// (so, e.g., a repair that must make a fault false is seen as needed).
+// (so, e.g., a repair that must make a fault false is seen as needed). A formula
+// condition is the fact of its root's gate (gates.hpp), per state: an and-node
+// is reached at the sum of its inputs' costs, an or-node at its cheapest input's,
+// which the relaxed plan then follows.
 #pragma once
 #include <vector>
 
+#include "gates.hpp"
 #include "hmax.hpp"
 #include "states.hpp"
 
@@ -38,16 +42,20 @@ private:
         std::vector<int> cond, add;
     };
     const Task& task_;
-    int nfacts_;                    // fluents, then the negations that conditions use
+    int nfacts_;                    // fluents, the negations that conditions use, then one per gate
+    int gate0_;                     // the first gate's fact
     std::vector<int> neg_fact_;     // fluent -> its "not" fact, or -1
     std::vector<int> neg_fluents_;  // the fluents that have one
+    Gates gates_;
+    std::vector<std::vector<int>> gate_in_;  // gate -> its inputs (facts)
     std::vector<Op> ops_;
     std::vector<Unit> units_;
-    std::vector<std::vector<int>> op_pre_of_, unit_cond_of_;  // fluent -> ops / units
+    std::vector<std::vector<int>> op_pre_of_, unit_cond_of_, gate_of_;  // fact -> ops / units / gates
     std::vector<std::vector<int>> goal_terms_;
-    // scratch, sized per call: index = fluent * k + state, unit * k + state
-    std::vector<double> fact_cost_, op_acc_, unit_acc_;
-    std::vector<int> fact_sup_, op_left_, unit_left_;
+    // scratch, sized per call: index = fact * k + state, unit * k + state, gate * k + state
+    std::vector<double> fact_cost_, op_acc_, unit_acc_, gate_acc_;
+    std::vector<int> fact_sup_, op_left_, unit_left_, gate_left_;
+    std::vector<size_t> gate_sup_;  // an or-gate's input that reached it
     std::vector<char> fact_mark_, unit_used_, inst_mark_;
 };
 

@@ -29,12 +29,12 @@ long first_failure(const Task& task, const std::vector<int>& plan, const Word* s
     std::copy(s0, s0 + W, a.begin());
     for (size_t t = 0; t < plan.size(); ++t) {
         const Action& act = task.actions[plan[t]];
-        if (!dnf_holds(act.pre, a.data(), W)) return static_cast<long>(t);
+        if (!holds(act.pre, a.data(), W)) return static_cast<long>(t);
         if (t >= last_step) return -1;
         apply_action(act, a.data(), b.data(), W);
         a.swap(b);
     }
-    return dnf_holds(task.goal, a.data(), W) ? -1 : static_cast<long>(plan.size());
+    return holds(task.goal, a.data(), W) ? -1 : static_cast<long>(plan.size());
 }
 
 int distance(const Word* a, const Word* b, int W) {
@@ -43,10 +43,19 @@ int distance(const Word* a, const Word* b, int W) {
     return d;
 }
 
-// The first literal of a conjunction (the DNF's first term) false in s, or -1.
-int false_literal(const std::vector<Term>& dnf, const Word* s, int W) {
-    if (dnf.empty()) return -1;
-    const Term& t = dnf[0];
+// The first literal of a conjunction (the DNF's first term, a formula's and-root) false in s, or -1.
+int false_literal(const Condition& c, const Word* s, int W) {
+    if (c.formula) {
+        const Formula::Node& root = c.formula->nodes[c.formula->root()];
+        if (!root.conj) return -1;
+        for (int f : root.pos)
+            if (!test_bit(s, f)) return f;
+        for (int f : root.neg)
+            if (test_bit(s, f)) return f;
+        return -1;
+    }
+    if (c.dnf.empty()) return -1;
+    const Term& t = c.dnf[0];
     for (int i = 0; i < W; ++i) {
         Word bad = (t.pos[i] & ~s[i]) | (t.neg[i] & s[i]);
         if (bad) return i * 64 + __builtin_ctzll(bad);
@@ -75,8 +84,8 @@ CheckResult check_listed(const Task& task, const Word* states, size_t n, const s
         long f = first_failure(task, plan, s, a, b);
         if (f < 0) continue;
         // a holds the state where the check at step f failed
-        const std::vector<Term>& dnf = f < static_cast<long>(plan.size()) ? task.actions[plan[f]].pre : task.goal;
-        long reason = f * (task.nfluents + 1L) + false_literal(dnf, a.data(), W) + 1;
+        const Condition& c = f < static_cast<long>(plan.size()) ? task.actions[plan[f]].pre : task.goal;
+        long reason = f * (task.nfluents + 1L) + false_literal(c, a.data(), W) + 1;
         int d = distance(s, states, W);
         auto it = best.find(reason);
         if (it == best.end()) {
@@ -138,17 +147,37 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
         }
         group_last[it->second] = std::max(group_last[it->second], step);
     };
-    // A conjunction is checked literal by literal; a disjunction as a whole.
-    auto add_checks = [&](const std::vector<Term>& dnf, size_t step) {
-        std::vector<Word> all(W, 0);
-        for (const Term& t : dnf)
-            for (int i = 0; i < W; ++i) all[i] |= t.pos[i] | t.neg[i];
-        if (dnf.size() != 1) return add_check(all, step);
-        for (int f : bits_of(all)) {
+    auto add_literal_checks = [&](const std::vector<int>& fluents, size_t step) {
+        for (int f : fluents) {
             std::vector<Word> one(W, 0);
             one[f >> 6] |= Word(1) << (f & 63);
             add_check(one, step);
         }
+    };
+    // A conjunction is checked literal by literal, and a formula's and-root part by part;
+    // a disjunction as a whole.
+    auto add_checks = [&](const Condition& c, size_t step) {
+        std::vector<Word> all(W, 0);
+        if (c.formula) {
+            const Formula& f = *c.formula;
+            const Formula::Node& root = f.nodes[f.root()];
+            if (!root.conj) {
+                f.add_reads(f.root(), all);
+                return add_check(all, step);
+            }
+            add_literal_checks(root.pos, step);
+            add_literal_checks(root.neg, step);
+            for (int k : root.kids) {
+                std::vector<Word> part(W, 0);
+                f.add_reads(k, part);
+                add_check(part, step);
+            }
+            return;
+        }
+        for (const Term& t : c.dnf)
+            for (int i = 0; i < W; ++i) all[i] |= t.pos[i] | t.neg[i];
+        if (c.dnf.size() != 1) return add_check(all, step);
+        add_literal_checks(bits_of(all), step);
     };
     for (size_t t = 0; t < plan.size(); ++t) {
         const Action& act = task.actions[plan[t]];
@@ -157,7 +186,7 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
         std::map<int, std::vector<Word>> updated;
         std::map<int, int> uncond;  // fluent -> 2 added unconditionally, 1 deleted unconditionally
         for (const Effect& e : act.effects) {
-            bool unconditional = true;
+            bool unconditional = !e.cond;
             std::vector<Word> cdep(W, 0), touched(W);
             for (int i = 0; i < W; ++i) {
                 unconditional = unconditional && !e.cpos[i] && !e.cneg[i];
@@ -165,6 +194,7 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
             }
             std::vector<Word> cm(W);
             for (int i = 0; i < W; ++i) cm[i] = e.cpos[i] | e.cneg[i];
+            if (e.cond) e.cond->add_reads(e.cond->root(), cm);
             for (int f : bits_of(cm))
                 for (int i = 0; i < W; ++i) cdep[i] |= rel[f][i];
             for (int p : bits_of(touched)) {

@@ -17,7 +17,7 @@ bool step(const Task& task, const Belief& b, int a, Belief& out) {
     next.reserve(n);
     std::vector<Word> buf(W);
     for (size_t i = 0; i < n; ++i) {
-        if (!dnf_holds(act.pre, &b[i * W], W)) return false;
+        if (!holds(act.pre, &b[i * W], W)) return false;
         apply_action(act, &b[i * W], buf.data(), W);
         next.push_back(buf);
     }
@@ -35,7 +35,7 @@ bool valid(const Task& task, const Belief& b0, const std::vector<int>& plan) {
         b.swap(nb);
     }
     for (size_t i = 0; i < b.size(); i += task.W)
-        if (!dnf_holds(task.goal, &b[i], task.W)) return false;
+        if (!holds(task.goal, &b[i], task.W)) return false;
     return true;
 }
 

@@ -23,6 +23,13 @@ std::vector<Word> parse_hex(const std::string& hex, int W) {
     return out;
 }
 
+void Formula::add_reads(int i, std::vector<Word>& m) const {
+    const Node& n = nodes[i];
+    for (int f : n.pos) m[f >> 6] |= Word(1) << (f & 63);
+    for (int f : n.neg) m[f >> 6] |= Word(1) << (f & 63);
+    for (int k : n.kids) add_reads(k, m);
+}
+
 std::vector<int> bits_of(const std::vector<Word>& m) {
     std::vector<int> out;
     for (size_t i = 0; i < m.size(); ++i)
@@ -75,15 +82,78 @@ struct Reader {
     }
 };
 
-std::vector<Term> read_dnf(Reader& r, int W) {
-    long k = r.integer();
-    if (k < 0) r.fail("negative term count");
-    std::vector<Term> out(k);
-    for (Term& t : out) {
+long count(Reader& r, const std::string& w, const char* what) {
+    size_t used = 0;
+    long k = -1;
+    try {
+        k = std::stol(w, &used);
+    } catch (const std::logic_error&) {
+        used = 0;
+    }
+    if (used != w.size() || k < 0) r.fail(std::string("expected a ") + what + " count, got '" + w + "'");
+    return k;
+}
+
+// N nodes "and|or POS NEG K" in postfix order: a node's kids are the K latest nodes
+// not yet taken, and exactly the last node is left over, the root.
+std::shared_ptr<const Formula> read_formula(Reader& r, int W) {
+    auto f = std::make_shared<Formula>();
+    long n = count(r, r.word(), "node");
+    if (n == 0) r.fail("a formula without nodes");
+    std::vector<int> open;
+    for (long i = 0; i < n; ++i) {
+        Formula::Node node;
+        std::string kind = r.word();
+        if (kind != "and" && kind != "or") r.fail("expected 'and' or 'or', got '" + kind + "'");
+        node.conj = kind == "and";
+        node.pos = bits_of(parse_hex(r.word(), W));
+        node.neg = bits_of(parse_hex(r.word(), W));
+        long k = count(r, r.word(), "kid");
+        if (k > static_cast<long>(open.size())) r.fail("a formula node has more kids than nodes before it");
+        node.kids.assign(open.end() - k, open.end());
+        open.resize(open.size() - k);
+        open.push_back(static_cast<int>(i));
+        f->nodes.push_back(std::move(node));
+    }
+    if (open.size() != 1) r.fail("a formula's nodes do not form one tree");
+    return f;
+}
+
+// "K POS NEG ..." (a DNF) or, in version 2, "formula N NODE ...".
+Condition read_condition(Reader& r, int W, int version) {
+    Condition c;
+    std::string w = r.word();
+    if (w == "formula") {
+        if (version < 2) r.fail("a formula condition in a version 1 task file");
+        c.formula = read_formula(r, W);
+        return c;
+    }
+    c.dnf.resize(count(r, w, "term"));
+    for (Term& t : c.dnf) {
         t.pos = parse_hex(r.word(), W);
         t.neg = parse_hex(r.word(), W);
     }
-    return out;
+    return c;
+}
+
+// "CPOS CNEG ADD DEL" or, in version 2, "formula ADD DEL N NODE ...".
+Effect read_effect(Reader& r, int W, int version) {
+    Effect ef;
+    std::string w = r.word();
+    if (w == "formula") {
+        if (version < 2) r.fail("a formula condition in a version 1 task file");
+        ef.cpos.assign(W, 0);
+        ef.cneg.assign(W, 0);
+        ef.add = parse_hex(r.word(), W);
+        ef.del = parse_hex(r.word(), W);
+        ef.cond = read_formula(r, W);
+        return ef;
+    }
+    ef.cpos = parse_hex(w, W);
+    ef.cneg = parse_hex(r.word(), W);
+    ef.add = parse_hex(r.word(), W);
+    ef.del = parse_hex(r.word(), W);
+    return ef;
 }
 
 }  // namespace
@@ -93,7 +163,8 @@ Task read_task(std::istream& in) {
     Task t;
     std::string kw;
     if (!r.next(kw) || kw != "proassist-task") r.fail("not a proassist task file");
-    if (r.integer() != 1) r.fail("unsupported task format version (this planner reads 1)");
+    long version = r.integer();
+    if (version != 1 && version != 2) r.fail("unsupported task format version (this planner reads 1 and 2)");
     r.expect("fluents");
     t.nfluents = static_cast<int>(r.integer());
     if (t.nfluents < 0) r.fail("negative fluent count");
@@ -115,22 +186,17 @@ Task read_task(std::istream& in) {
         }
         a.name = r.rest();
         r.expect("pre");
-        a.pre = read_dnf(r, t.W);
+        a.pre = read_condition(r, t.W, static_cast<int>(version));
         r.expect("effects");
         long e = r.integer();
         for (long j = 0; j < e; ++j) {
             r.expect("eff");
-            Effect ef;
-            ef.cpos = parse_hex(r.word(), t.W);
-            ef.cneg = parse_hex(r.word(), t.W);
-            ef.add = parse_hex(r.word(), t.W);
-            ef.del = parse_hex(r.word(), t.W);
-            a.effects.push_back(std::move(ef));
+            a.effects.push_back(read_effect(r, t.W, static_cast<int>(version)));
         }
         t.actions.push_back(std::move(a));
     }
     r.expect("goal");
-    t.goal = read_dnf(r, t.W);
+    t.goal = read_condition(r, t.W, static_cast<int>(version));
     r.expect("end");
     return t;
 }

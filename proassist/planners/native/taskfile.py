@@ -1,4 +1,4 @@
-"""The ground task in the native planner's file format, version 1.
+"""The ground task in the native planner's file format, version 1 or 2.
 
 Line based, masks as lower-case hex (bit i = fluent i), documented in
 docs/native-planner.md::
@@ -13,13 +13,21 @@ docs/native-planner.md::
     eff CPOS CNEG ADD DEL              E lines: condition, adds, deletes
     goal K POS NEG ...
     end
+
+Version 2 also allows a condition given as a formula (ground/formula.py): ``pre formula
+N NODE...``, ``eff formula ADD DEL N NODE...``, ``goal formula N NODE...``, the N nodes
+in postfix order, each ``and POS NEG K`` or ``or POS NEG K`` (its literals, and the K
+nodes before it not yet taken as kids). Version 1 is written when no condition is a
+formula, so those files stay as they were.
 """
 
 from __future__ import annotations
 
+from ...ground.formula import Formula, has_formulas
 from ...ground.task import Task
 
 FORMAT_VERSION = 1
+FORMULA_VERSION = 2
 
 
 def hexmask(m: int) -> str:
@@ -30,6 +38,22 @@ def _dnf(dnf: tuple) -> str:
     return " ".join([str(len(dnf))] + [f"{hexmask(p)} {hexmask(n)}" for p, n in dnf])
 
 
+def _nodes(f: Formula) -> str:
+    nodes = f.nodes()
+    return " ".join([str(len(nodes))] + [
+        f"{'and' if conj else 'or'} {hexmask(pos)} {hexmask(neg)} {len(kids)}" for conj, pos, neg, kids in nodes])
+
+
+def _condition(cond) -> str:
+    return f"formula {_nodes(cond)}" if cond.__class__ is Formula else _dnf(cond)
+
+
+def _effect(e) -> str:
+    if e.cond is not None:
+        return f"eff formula {hexmask(e.add)} {hexmask(e.delete)} {_nodes(e.cond)}"
+    return f"eff {hexmask(e.cond_pos)} {hexmask(e.cond_neg)} {hexmask(e.add)} {hexmask(e.delete)}"
+
+
 def action_order(task: Task) -> list:
     """Indices of the task's actions sorted by name: the file's numbering, so the
     planner's answers (its tie-breaking) do not depend on the grounder's order."""
@@ -37,18 +61,18 @@ def action_order(task: Task) -> list:
 
 
 def task_lines(task: Task):
-    yield f"proassist-task {FORMAT_VERSION}"
+    yield f"proassist-task {FORMULA_VERSION if has_formulas(task) else FORMAT_VERSION}"
     yield f"fluents {len(task.fluents)}"
     for f in task.fluents:
         yield f"fluent {f}"
     yield f"actions {len(task.actions)}"
     for a in (task.actions[i] for i in action_order(task)):
         yield f"action {a.cost!r} {a.name}"
-        yield f"pre {_dnf(a.pre)}"
+        yield f"pre {_condition(a.pre)}"
         yield f"effects {len(a.effects)}"
         for e in a.effects:
-            yield f"eff {hexmask(e.cond_pos)} {hexmask(e.cond_neg)} {hexmask(e.add)} {hexmask(e.delete)}"
-    yield f"goal {_dnf(task.goal)}"
+            yield _effect(e)
+    yield f"goal {_condition(task.goal)}"
     yield "end"
 
 
