@@ -15,6 +15,7 @@ from helpers import belief_atoms, cff_files, grounded, ipc_files, state_atoms
 
 from proassist.belief.initial import InitialBelief
 from proassist.ground.conformant import ground_conformant
+from proassist.ground.formula import Formula
 from proassist.ground.macopp import FULL, NULL, TOKEN, VARIANT, ground_macopp
 from proassist.ground.nondet import Unknown
 from proassist.ground.task import CondEffect, holds
@@ -162,15 +163,22 @@ def test_delete_before_add():
     assert a.apply(q) == p and a.apply(p | q) == p
 
 
-def test_dnf_blow_up_is_an_input_error():
+def test_dnf_blow_up_becomes_a_formula_but_is_an_input_error_in_an_init():
     preds = " ".join(f"(a{i}) (b{i})" for i in range(13))
     pre = "(and " + " ".join(f"(or (a{i}) (b{i}))" for i in range(13)) + ")"  # 2^13 terms
     init = " ".join(f"(a{i}) (b{i})" for i in range(13))
     dels = " ".join(f"(not (a{i})) (not (b{i}))" for i in range(13))  # no atom static: nothing folds
     dom = f"(define (domain x) (:predicates {preds} (g)) (:action go :precondition {pre} :effect (and (g) {dels})))"
+    t = ground(dom, f"(define (problem y) (:domain x) (:init {init}) (:goal (g)))")
+    (go,) = t.actions
+    assert isinstance(go.pre, Formula)  # tests/test_formulas.py checks what formulas mean
+    a0, b0 = bit(t, "(a0)"), bit(t, "(b0)")
+    every = sum(bit(t, f"(a{i})") for i in range(13))
+    assert go.applicable(every) and go.applicable(every - a0 + b0) and not go.applicable(every - a0)
+    # the initial belief's constraints are still DNFs (B0 is built from them)
     with pytest.raises(PDDLError) as info:
-        ground(dom, f"(define (problem y) (:domain x) (:init {init}) (:goal (g)))")
-    assert "DNF exceeds 4096 terms" in info.value.message and info.value.line == 1
+        ground(dom, f"(define (problem y) (:domain x)\n  (:init (and (oneof {pre} (g))))\n  (:goal (g)))")
+    assert "DNF exceeds 4096 terms" in info.value.message and (info.value.line, info.value.col) == (2, 22)
 
 
 def test_relaxed_reachability_over_approximates_and_contradictions_are_dropped():
