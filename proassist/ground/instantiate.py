@@ -17,6 +17,8 @@ from .nondet import NOTHING, OneOf, Sets, Unknown, When, all_of
 from .task import CondEffect
 
 DNF_CAP = 4096
+PRODUCT_LOOK = 64  # a conjunction's DNF this large is checked for a size known in advance
+FORMULAS = "formulas"  # the key of ground_effects' groups under which formula conditions go
 
 
 class GroundingContext:
@@ -111,12 +113,10 @@ def to_dnf(g, where=None) -> tuple:
 def condition(g):
     """A ground formula as a condition: its DNF if that has at most DNF_CAP terms, else a
     Formula (so nothing is ever expanded past the cap); True/False fold to TRUE/FALSE_DNF."""
-    if not _read_once_and_large(g):
-        try:
-            return _dnf_tuple(g)
-        except _TooLarge:
-            pass
-    return _as_condition(compile_formula(g))
+    try:
+        return _dnf_tuple(g)
+    except _TooLarge:
+        return _as_condition(compile_formula(g))
 
 
 def _as_condition(f):
@@ -124,13 +124,11 @@ def _as_condition(f):
     return ((0, 0),) if f is True else () if f is False else f
 
 
-def _read_once_and_large(g) -> bool:
+def _known_too_large(g) -> bool:
     """Whether no fluent occurs twice in ``g`` and its DNF has more than DNF_CAP terms,
     which then is known without building it: over disjoint fluents no term absorbs or
     contradicts another, so an and has the product of its parts' term counts and an or
     their sum. (Other formulas are expanded until the cap is passed.)"""
-    if g is True or g is False or g[0] == "lit" or all(p[0] == "lit" for p in g[1]):
-        return False  # a term or a clause: at most as many terms as literals
     size, _, once = _terms_bound(g)
     return once and size > DNF_CAP
 
@@ -138,6 +136,8 @@ def _read_once_and_large(g) -> bool:
 def _terms_bound(g) -> tuple:
     """(the DNF's term count if no fluent occurs twice, else a bound, capped at DNF_CAP + 1;
     the fluents read; whether none occurs twice)."""
+    if g is True or g is False:
+        return int(g), 0, True
     if g[0] == "lit":
         return 1, 1 << g[1], True
     conj = g[0] == "and"
@@ -181,6 +181,7 @@ def _dnf(g) -> list:
                 raise _TooLarge
         return out
     acc = [(0, 0)]
+    looked = False
     for p in g[1]:
         nxt = set()
         for pos2, neg2 in _dnf(p):
@@ -193,6 +194,10 @@ def _dnf(g) -> list:
         acc = list(nxt)
         if not acc:
             return []
+        if len(acc) > PRODUCT_LOOK and not looked:  # growing: is the end known already?
+            looked = True
+            if _known_too_large(g):
+                raise _TooLarge
     return acc
 
 
@@ -218,14 +223,15 @@ def conjoin(a, b):
 # ------------------------------------------------------------ ground effects
 def ground_effects(eff, binding: dict, ctx: GroundingContext, action: ast.Action) -> tuple:
     """Deterministic effect -> (tuple of CondEffect, cost)."""
-    groups: dict = {}  # a DNF term or a Formula -> [adds, deletes]
+    groups: dict = {}  # a DNF term -> [adds, deletes]; FORMULAS -> {a Formula -> [adds, deletes]}
     cost = [0.0]
     _collect(eff, binding, ctx, ((0, 0),), groups, cost, action, top=True)
-    terms = sorted((k, v) for k, v in groups.items() if k.__class__ is tuple)
-    effects = tuple(CondEffect(pos, neg, add, dele) for (pos, neg), (add, dele) in terms if add or dele)
-    # one effect per formula condition, never split into its DNF's terms; in grounding order
-    effects += tuple(CondEffect(0, 0, add, dele, f) for f, (add, dele) in groups.items()
-                     if f.__class__ is Formula and (add or dele))
+    formulas = groups.pop(FORMULAS, None)
+    effects = tuple(
+        CondEffect(pos, neg, add, dele) for (pos, neg), (add, dele) in sorted(groups.items()) if add or dele
+    )
+    if formulas:  # one effect per formula condition, never split into its DNF's terms; in grounding order
+        effects += tuple(CondEffect(0, 0, add, dele, f) for f, (add, dele) in formulas.items() if add or dele)
     return effects, cost[0]
 
 
@@ -238,7 +244,11 @@ def _collect(eff, binding, ctx, cond, groups, cost, action, top):
         idx = ctx.index.get(key)
         if idx is None:
             return  # deleting an atom that is never true / adding under an impossible condition
-        for term in (cond,) if cond.__class__ is Formula else cond:
+        if cond.__class__ is Formula:
+            slot = groups.setdefault(FORMULAS, {}).setdefault(cond, [0, 0])
+            slot[0 if isinstance(eff, ast.Add) else 1] |= 1 << idx
+            return
+        for term in cond:
             slot = groups.setdefault(term, [0, 0])
             slot[0 if isinstance(eff, ast.Add) else 1] |= 1 << idx
     elif isinstance(eff, ast.When):
