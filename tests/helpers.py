@@ -74,6 +74,20 @@ def cff_reference() -> dict:
     return out
 
 
+def simulate_ok(task, belief, plan) -> bool:
+    """Is plan applicable from, and does it reach the goal in, every state (Python semantics)?"""
+    by_name = {a.name: a for a in task.actions}
+    for s in belief:
+        for name in plan:
+            a = by_name[name]
+            if not a.applicable(s):
+                return False
+            s = a.apply(s)
+        if not holds(task.goal, s):
+            return False
+    return True
+
+
 def bfs_length(task, b0, max_beliefs=200_000):
     """Shortest conformant plan length by breadth-first search over beliefs (no heuristic)."""
     start = frozenset(b0)

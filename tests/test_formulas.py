@@ -15,7 +15,7 @@ import pytest
 
 import circuit
 from conftest import REPO
-from helpers import state_atoms
+from helpers import simulate_ok, state_atoms
 from proassist.belief.initial import InitialBelief
 from proassist.belief.update import update
 from proassist.ground.conformant import ground_conformant
@@ -228,18 +228,6 @@ def _pair(rng: random.Random, n: int, m: int) -> tuple:
             Task(names, atoms, dnf_actions, dnf_goal, has_costs=True))
 
 
-def _conformant(task: Task, belief, plan) -> bool:
-    for s in belief:
-        for name in plan:
-            a = task.action_named(name)
-            if not a.applicable(s):
-                return False
-            s = a.apply(s)
-        if not holds(task.goal, s):
-            return False
-    return True
-
-
 @pytest.mark.parametrize("seed", range(8))
 def test_native_optimal_costs_with_formulas_equal_the_reference_on_the_dnfs(seed):
     rng = random.Random(300 + seed)
@@ -259,7 +247,7 @@ def test_native_optimal_costs_with_formulas_equal_the_reference_on_the_dnfs(seed
                 assert x.cost == r.cost, (sorted(b), r.plan, x.plan)
                 assert y.cost >= r.cost
                 for plan in (x.plan, y.plan):
-                    assert _conformant(tree, b, plan) and _conformant(dnf, b, plan)
+                    assert simulate_ok(tree, b, plan) and simulate_ok(dnf, b, plan)
 
 
 # ------------------------------------------------------------------ task files
@@ -393,6 +381,21 @@ def test_belief_variant_with_a_formula_condition_updates_as_the_validator_says(w
         assert ours == set(theirs)
         outcomes.add(len(ours) > len(b))  # some states keep both values of (certified)
     assert outcomes == {True, False}
+
+
+def test_solve_with_formula_conditions_and_a_formula_side_goal(write):
+    # R's side goal is the big condition itself: the side-goal guidance weakens it for h_max
+    big = "(forall (?i - stage) (exists (?l - line) (and (live ?i ?l) (powered ?i ?l))))"
+    problem = write("problem.pddl", _macopp_problem().replace("(:goal (lit))", f"(:goal (lit)) (:robot-goal {big})"))
+    write("robot-domain.pddl", ROBOT)
+    write("human-domain.pddl", HUMAN)
+    p = subprocess.run([sys.executable, "-m", "proassist", "solve", problem, "-m", "300", "--json"],
+                       capture_output=True, text=True, cwd=REPO, timeout=600)
+    out = json.loads(p.stdout)
+    # without help H powers the four lines of s1, s2 and lights (5); the joint plan was
+    # checked by the joint validator (lifted semantics), side goal included
+    assert p.returncode == 0 and out["valid"] is True and out["unassisted_cost"] == 5
+    assert out["human_cost"] < 5
 
 
 # ------------------------------------------------------------------ what exists today

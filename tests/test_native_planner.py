@@ -8,26 +8,13 @@ import random
 
 import pytest
 from conftest import BENCH
+from helpers import simulate_ok
 
-from proassist.ground.task import TRUE_DNF, CondEffect, GroundAction, Task, holds, mask_of
+from proassist.ground.task import TRUE_DNF, CondEffect, GroundAction, Task, mask_of
 from proassist.planners import LIMIT, SOLVED, UNSOLVABLE, Limits, make_planner
 from proassist.planners.config import PlannerConfig
 from proassist.runs.config import ConformantConfig
 from proassist.runs.conformant import run_conformant
-
-
-def simulate_ok(task: Task, belief, plan) -> bool:
-    """Is plan applicable from, and does it reach the goal in, every state (Python semantics)?"""
-    by_name = {a.name: a for a in task.actions}
-    for s in belief:
-        for name in plan:
-            a = by_name[name]
-            if not a.applicable(s):
-                return False
-            s = a.apply(s)
-        if not holds(task.goal, s):
-            return False
-    return True
 
 
 def random_task(rng: random.Random, n: int, m: int) -> Task:

@@ -119,12 +119,19 @@ std::shared_ptr<const Formula> read_formula(Reader& r, int W) {
     return f;
 }
 
+// Reads the next field into w; whether it is "formula", which only version 2 allows.
+bool formula_next(Reader& r, std::string& w, int version) {
+    w = r.word();
+    if (w != "formula") return false;
+    if (version < 2) r.fail("a formula condition in a version 1 task file");
+    return true;
+}
+
 // "K POS NEG ..." (a DNF) or, in version 2, "formula N NODE ...".
 Condition read_condition(Reader& r, int W, int version) {
     Condition c;
-    std::string w = r.word();
-    if (w == "formula") {
-        if (version < 2) r.fail("a formula condition in a version 1 task file");
+    std::string w;
+    if (formula_next(r, w, version)) {
         c.formula = read_formula(r, W);
         return c;
     }
@@ -139,9 +146,8 @@ Condition read_condition(Reader& r, int W, int version) {
 // "CPOS CNEG ADD DEL" or, in version 2, "formula ADD DEL N NODE ...".
 Effect read_effect(Reader& r, int W, int version) {
     Effect ef;
-    std::string w = r.word();
-    if (w == "formula") {
-        if (version < 2) r.fail("a formula condition in a version 1 task file");
+    std::string w;
+    if (formula_next(r, w, version)) {
         ef.cpos.assign(W, 0);
         ef.cneg.assign(W, 0);
         ef.add = parse_hex(r.word(), W);
