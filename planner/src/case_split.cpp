@@ -43,12 +43,12 @@ public:
         start(choice);
         for (size_t t = 0; t < plan.size(); ++t) {
             const Action& act = task_.actions[plan[t]];
-            Truth pre = dnf_truth(act.pre, deps);
+            Truth pre = cond_truth(act.pre, deps);
             if (pre != Truth::True) return pre;
             if (t >= last_step) return Truth::True;
             step(act);
         }
-        return dnf_truth(task_.goal, deps);
+        return cond_truth(task_.goal, deps);
     }
 
     int words() const { return Wc_; }
@@ -115,6 +115,52 @@ private:
         return Truth::Unknown;
     }
 
+    Truth literal(int f, bool positive) const {
+        bool sure = test_bit(lo_.data(), f), maybe = test_bit(hi_.data(), f);
+        if (sure == maybe) return sure == positive ? Truth::True : Truth::False;
+        return Truth::Unknown;
+    }
+
+    // Kleene's three-valued and/or over the formula's tree.
+    Truth node_truth(const Formula& fm, int i) const {
+        const Formula::Node& n = fm.nodes[i];
+        const Truth stop = n.conj ? Truth::False : Truth::True;
+        bool unknown = false;
+        auto see = [&](Truth v) {
+            unknown = unknown || v == Truth::Unknown;
+            return v == stop;
+        };
+        for (int f : n.pos)
+            if (see(literal(f, true))) return stop;
+        for (int f : n.neg)
+            if (see(literal(f, false))) return stop;
+        for (int k : n.kids)
+            if (see(node_truth(fm, k))) return stop;
+        return unknown ? Truth::Unknown : (n.conj ? Truth::True : Truth::False);
+    }
+
+    // deps |= the rows of the unknown fluents the formula reads (more than the
+    // unknown check needs at worst, which only widens the components split on)
+    void formula_deps(const Formula& fm, std::vector<Word>& deps) {
+        std::vector<Word> reads(W_, 0), none(W_, 0);
+        fm.add_reads(fm.root(), reads);
+        term_deps(reads, none, deps);
+    }
+
+    Truth cond_truth(const Condition& c, std::vector<Word>& deps) {
+        if (!c.formula) return dnf_truth(c.dnf, deps);
+        Truth v = node_truth(*c.formula, c.formula->root());
+        if (v == Truth::Unknown) {
+            deps.assign(Wc_, 0);
+            formula_deps(*c.formula, deps);
+        }
+        return v;
+    }
+
+    Truth effect_truth(const Effect& ef) const {
+        return ef.cond ? node_truth(*ef.cond, ef.cond->root()) : term_truth(ef.cpos, ef.cneg);
+    }
+
     // p' = (p and no delete fires) or an add fires; an effect whose condition is
     // unknown may fire, and what it touches takes the condition's dependencies.
     void step(const Action& act) {
@@ -122,7 +168,7 @@ private:
         unsure_.clear();
         for (size_t e = 0; e < act.effects.size(); ++e) {
             const Effect& ef = act.effects[e];
-            Truth c = term_truth(ef.cpos, ef.cneg);
+            Truth c = effect_truth(ef);
             if (c == Truth::False) continue;
             for (int i = 0; i < W_; ++i) {
                 add_may_[i] |= ef.add[i];
@@ -145,7 +191,8 @@ private:
         for (int e : unsure_) {
             const Effect& ef = act.effects[e];
             std::fill(cdep.begin(), cdep.end(), 0);
-            term_deps(ef.cpos, ef.cneg, cdep);
+            if (ef.cond) formula_deps(*ef.cond, cdep);
+            else term_deps(ef.cpos, ef.cneg, cdep);
             for (int i = 0; i < W_; ++i)
                 for (Word w = (ef.add[i] | ef.del[i]) & nhi_[i] & ~nlo_[i]; w; w &= w - 1) {
                     int p = i * 64 + __builtin_ctzll(w);

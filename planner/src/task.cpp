@@ -6,6 +6,13 @@
 
 namespace pa {
 
+void Formula::add_reads(int i, std::vector<Word>& m) const {
+    const Node& n = nodes[i];
+    for (int f : n.pos) m[f >> 6] |= Word(1) << (f & 63);
+    for (int f : n.neg) m[f >> 6] |= Word(1) << (f & 63);
+    for (int k : n.kids) add_reads(k, m);
+}
+
 std::vector<int> bits_of(const std::vector<Word>& m) {
     std::vector<int> out;
     for (size_t i = 0; i < m.size(); ++i)
@@ -79,10 +86,9 @@ struct Reader {
     }
 };
 
-// "K POS1 NEG1 ... POSK NEGK" on the rest of the line, and nothing else.
-std::vector<Term> read_dnf(Reader& r, const Task& t) {
-    long k = r.count("a term count");
-    if (static_cast<long>(r.fields.size() - r.pos) != 2 * k)
+// "K POS1 NEG1 ... POSK NEGK", the terms of a DNF.
+std::vector<Term> read_dnf(Reader& r, const Task& t, long k) {
+    if (static_cast<long>(r.fields.size() - r.pos) < 2 * k)
         r.fail("expected " + std::to_string(k) + " terms (" + std::to_string(2 * k) + " masks), got " +
                std::to_string(r.fields.size() - r.pos) + " masks");
     std::vector<Term> out(k);
@@ -93,6 +99,67 @@ std::vector<Term> read_dnf(Reader& r, const Task& t) {
     return out;
 }
 
+// N nodes "and|or POS NEG K" in postfix order: a node's kids are the K latest nodes
+// not yet taken, and exactly the last node is left over, the root.
+std::shared_ptr<const Formula> read_formula(Reader& r, const Task& t) {
+    auto f = std::make_shared<Formula>();
+    long n = r.count("a node count");
+    if (n == 0) r.fail("a formula without nodes");
+    std::vector<int> open;
+    for (long i = 0; i < n; ++i) {
+        Formula::Node node;
+        const std::string& kind = r.field("'and' or 'or'");
+        if (kind != "and" && kind != "or") r.fail("expected 'and' or 'or', got " + quoted(kind));
+        node.conj = kind == "and";
+        node.pos = bits_of(r.mask(t));
+        node.neg = bits_of(r.mask(t));
+        long k = r.count("a kid count");
+        if (k > static_cast<long>(open.size())) r.fail("a formula node has more kids than nodes before it");
+        node.kids.assign(open.end() - k, open.end());
+        open.resize(open.size() - k);
+        open.push_back(static_cast<int>(i));
+        f->nodes.push_back(std::move(node));
+    }
+    if (open.size() != 1) r.fail("a formula's nodes do not form one tree");
+    return f;
+}
+
+// Whether the next field is "formula" (taken), which only version 2 allows.
+bool formula_next(Reader& r, int version) {
+    if (r.pos >= r.fields.size() || r.fields[r.pos] != "formula") return false;
+    if (version < 2) r.fail("a formula condition in a version 1 task file");
+    ++r.pos;
+    return true;
+}
+
+// "K POS NEG ..." (a DNF) or, in version 2, "formula N NODE ...", and nothing else on the line.
+Condition read_condition(Reader& r, const Task& t, int version) {
+    Condition c;
+    if (formula_next(r, version)) c.formula = read_formula(r, t);
+    else c.dnf = read_dnf(r, t, r.count("a term count"));
+    r.end_of_line();
+    return c;
+}
+
+// "CPOS CNEG ADD DEL" or, in version 2, "formula ADD DEL N NODE ...".
+Effect read_effect(Reader& r, const Task& t, int version) {
+    Effect ef;
+    if (formula_next(r, version)) {
+        ef.cpos.assign(t.W, 0);
+        ef.cneg.assign(t.W, 0);
+        ef.add = r.mask(t);
+        ef.del = r.mask(t);
+        ef.cond = read_formula(r, t);
+    } else {
+        ef.cpos = r.mask(t);
+        ef.cneg = r.mask(t);
+        ef.add = r.mask(t);
+        ef.del = r.mask(t);
+    }
+    r.end_of_line();
+    return ef;
+}
+
 }  // namespace
 
 Task read_task(std::istream& in) {
@@ -100,7 +167,9 @@ Task read_task(std::istream& in) {
     Task t;
     if (!r.next_line() || r.fields[0] != "proassist-task") r.fail("not a proassist task file");
     r.pos = 1;
-    if (r.field("a format version") != "1") r.fail("unsupported task format version (this planner reads 1)");
+    const std::string& v = r.field("a format version");
+    if (v != "1" && v != "2") r.fail("unsupported task format version (this planner reads 1 and 2)");
+    const int version = v[0] - '0';
     r.end_of_line();
     r.expect("fluents");
     t.nfluents = static_cast<int>(r.count("a fluent count", MAX_FLUENTS));
@@ -120,24 +189,18 @@ Task read_task(std::istream& in) {
         a.name = r.rest();
         if (a.name.empty()) r.fail("expected an action name after the cost");
         r.expect("pre");
-        a.pre = read_dnf(r, t);
+        a.pre = read_condition(r, t, version);
         r.expect("effects");
         long e = r.count("an effect count");
         r.end_of_line();
         for (long j = 0; j < e; ++j) {
             r.expect("eff");
-            Effect ef;
-            ef.cpos = r.mask(t);
-            ef.cneg = r.mask(t);
-            ef.add = r.mask(t);
-            ef.del = r.mask(t);
-            r.end_of_line();
-            a.effects.push_back(std::move(ef));
+            a.effects.push_back(read_effect(r, t, version));
         }
         t.actions.push_back(std::move(a));
     }
     r.expect("goal");
-    t.goal = read_dnf(r, t);
+    t.goal = read_condition(r, t, version);
     r.expect("end");
     r.end_of_line();
     if (r.next_line()) r.fail("unexpected " + quoted(r.fields[0]) + " after 'end'");

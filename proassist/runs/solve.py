@@ -15,6 +15,7 @@ from ..ground.macopp import ground_macopp
 from ..pddl.loader import ConformantModel
 from ..planners import SOLVED, UNSOLVABLE, make_planner
 from ..planners.cff.dialect import QueryWriter
+from ..planners.registry import check_supported
 from ..search.certificate import certificate
 from ..search.compiled import CompiledTreeSearch
 from ..search.compiled import wanted as compiled_search
@@ -89,6 +90,7 @@ class SolveSession:
         self.planner_name = config.planner.planner
         self.model, self.problem = sources.macopp(problem, robot_domain, human_domain, config.strict)
         self.inst = ground_macopp(self.model)
+        check_supported(self.planner_name, self.inst.task, config.planner.mode)  # before B0 is listed
         self.b0 = InitialBelief(self.inst.human_init, config.max_belief).states()
         self.warnings = list(self.model.warnings)  # the front end's, then the run's own
         if self.inst.init_state not in self.b0:
@@ -120,7 +122,7 @@ class SolveSession:
 
     def mcts(self, params: SearchParams, progress=None, compiled: bool | None = None):
         """Algorithm 1, compiled where built (search/compiled.py); the tree is the search's."""
-        search_class = CompiledTreeSearch if compiled_search(compiled) else UtilityTreeSearch
+        search_class = CompiledTreeSearch if compiled_search(compiled, self.inst) else UtilityTreeSearch
         search = search_class(self.expander(params), self.evaluator, params, progress=progress)
         search.run(self.root())
         return search

@@ -115,7 +115,7 @@ int UtilityTree::update(int belief, const RobotAction& ra, int true_next) {
             const Word* s = b + size_t(k) * W;
             for (int c : inst_.by_token[ra.token]) {
                 const Action& a = inst_.robot[c].act;
-                if (!dnf_holds(a.pre, s, W)) continue;
+                if (!holds(a.pre, s, W)) continue;
                 apply_action(a, s, buf2_.data(), W);
                 add(buf2_.data());
             }
@@ -124,7 +124,7 @@ int UtilityTree::update(int belief, const RobotAction& ra, int true_next) {
     case View::Full:
         for (int k = 0; k < n; ++k) {
             const Word* s = b + size_t(k) * W;
-            if (!dnf_holds(ra.act.pre, s, W)) continue;
+            if (!holds(ra.act.pre, s, W)) continue;
             apply_action(ra.act, s, buf2_.data(), W);
             add(buf2_.data());
         }
@@ -358,7 +358,7 @@ bool UtilityTree::reaches_goal(int state, const std::vector<int>& plan) {
     const int W = inst_.W;
     Words a(states_.get(state), states_.get(state) + W), b(W);
     for (int i : plan) {
-        if (i < 0 || i >= int(inst_.human.size()) || !dnf_holds(inst_.human[i].pre, a.data(), W)) return false;
+        if (i < 0 || i >= int(inst_.human.size()) || !holds(inst_.human[i].pre, a.data(), W)) return false;
         apply_action(inst_.human[i], a.data(), b.data(), W);
         a.swap(b);
     }
