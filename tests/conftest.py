@@ -8,19 +8,23 @@ import pathlib
 import pytest
 
 REPO = pathlib.Path(__file__).resolve().parent.parent
+HOW_TO_GET_SHARED = "put shared/ beside the checkout or set PROASSIST_SHARED=/path/to/shared"
 
 
-def shared_dir() -> pathlib.Path:
-    """../shared of the working copy, or PROASSIST_SHARED, or the workplace's /work/shared."""
-    for cand in (os.environ.get("PROASSIST_SHARED"), REPO.parent / "shared", "/work/shared"):
-        if cand and (pathlib.Path(cand) / "bench" / "conformant").is_dir():
-            return pathlib.Path(cand)
-    raise RuntimeError("shared data not found: set PROASSIST_SHARED to the shared/ folder")
+def shared_place() -> pathlib.Path:
+    """Where the benchmark data is looked for: $PROASSIST_SHARED if set, else ../shared
+    beside the checkout (CI's .ci/run sets the variable when the data lives elsewhere)."""
+    env = os.environ.get("PROASSIST_SHARED")
+    return pathlib.Path(env) if env else REPO.parent / "shared"
 
 
-SHARED = shared_dir()
-BENCH = SHARED / "bench" / "conformant"
-DRIVERLOG = SHARED / "data" / "driverlog-ipc2002"
+SHARED_PLACE = shared_place()
+# None on a clone without the benchmark data: the tests marked needs_shared skip, the rest run.
+SHARED = SHARED_PLACE if (SHARED_PLACE / "bench" / "conformant").is_dir() else None
+BENCH = SHARED / "bench" / "conformant" if SHARED else None
+DRIVERLOG = SHARED / "data" / "driverlog-ipc2002" if SHARED else None
+needs_shared = pytest.mark.skipif(
+    SHARED is None, reason=f"needs the benchmark data (not in {SHARED_PLACE}): {HOW_TO_GET_SHARED}")
 
 
 @pytest.fixture

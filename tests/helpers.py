@@ -9,18 +9,26 @@ import functools
 import pathlib
 import random
 
+import pytest
+
 from proassist.belief.initial import InitialBelief
 from proassist.ground.conformant import ground_conformant
 from proassist.ground.task import holds, iter_bits
 from proassist.pddl import file_kind, parse_domain, parse_problem
 from proassist.pddl.loader import ConformantModel, load_conformant
 
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 
 
 def bench_instances() -> list:
-    """Every bench instance folder, sorted (``domain/instance``)."""
-    return sorted(p.parent for p in BENCH.glob("*/*/domain.pddl"))
+    """Every bench instance folder, sorted (``domain/instance``); none without the benchmark data."""
+    return sorted(p.parent for p in BENCH.glob("*/*/domain.pddl")) if BENCH else []
+
+
+def bench_params(values: list) -> list:
+    """``values`` (drawn from the bench) to parametrize over; without the benchmark data,
+    a single parameter that is skipped and says why, instead of an empty parametrization."""
+    return values if BENCH else [pytest.param(None, marks=needs_shared, id="no-benchmark-data")]
 
 
 def instance_id(folder: pathlib.Path) -> str:

@@ -7,7 +7,7 @@ from __future__ import annotations
 import itertools
 
 import pytest
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from helpers import bfs_length, cff_files, grounded, reachable_beliefs
 
 from proassist.planners import SOLVED, Limits
@@ -19,6 +19,7 @@ from proassist.planners.reference.planner import ReferencePlanner
 from proassist.planners.reference.symmetry import Symmetries
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["blocksworld/ipc08-blocks-3", "uts/uts_k-04", "dispose/dispose-03-01"])
 def test_keys_are_equal_exactly_for_equal_beliefs_and_give_the_belief_back(inst):
     _, ct, ib = grounded(*cff_files(BENCH / inst))
@@ -46,6 +47,7 @@ def test_state_memo_is_the_function_and_starts_again_at_its_limit():
     assert [memo[s] for s in (2, 5)] == [4, 25] and calls == [2, 3, 4, 5, 2]
 
 
+@needs_shared
 @pytest.mark.parametrize("pure", ["1", "0"])
 @pytest.mark.parametrize("inst", ["blocksworld/ipc08-blocks-2", "uts/uts_k-02", "dispose/dispose-02-01"])
 def test_optimum_does_not_depend_on_the_kept_successors(inst, pure, monkeypatch):
@@ -58,6 +60,7 @@ def test_optimum_does_not_depend_on_the_kept_successors(inst, pure, monkeypatch)
     assert r.status == SOLVED and r.cost == bfs_length(ct.task, ib.states())
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["uts/uts_k-04", "bt/bomb_b5-t5", "safe/safe_safe-10"])
 def test_kept_representatives_change_nothing(inst, monkeypatch):
     """A successor met again takes its greedy representative from REPRESENTATIVES' keep;

@@ -6,7 +6,7 @@ breadth-first optimum over beliefs (an independent oracle)."""
 from __future__ import annotations
 
 import pytest
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from helpers import bfs_length, cff_files, ground_texts, grounded
 
 from proassist.ground.task import iter_bits
@@ -25,6 +25,7 @@ def atoms_of(task, mask: int) -> set:
     return {task.fluents[f] for f in iter_bits(mask)}
 
 
+@needs_shared
 def test_emptyroom_splits_into_its_two_coordinates():
     task, b0 = bench("emptyroom/emptyroom_d4-g2")
     patterns = closed_patterns(task, relevant_mask(task))
@@ -34,6 +35,7 @@ def test_emptyroom_splits_into_its_two_coordinates():
     ]
 
 
+@needs_shared
 def test_emptyroom_coordinate_optima_by_hand():
     # x unknown in p1..p4, goal x = p3: three `right` squeeze every world into p4,
     # one `left` brings them to p3 — 4 (squeezing left first costs 3 + 2). From
@@ -48,6 +50,7 @@ def test_emptyroom_coordinate_optima_by_hand():
     assert xtable.value(corner) == 2
 
 
+@needs_shared
 @pytest.mark.parametrize("name", ["emptyroom/emptyroom_d8-g4", "cube/cube_d3-g2", "cube/cube_d5-g3"])
 def test_exact_where_the_task_decomposes(name):
     task, b0 = bench(name)
@@ -81,6 +84,7 @@ def test_dead_end_of_a_projection_is_a_dead_end():
     assert bfs_length(task, b0) is None
 
 
+@needs_shared
 def test_a_table_grown_from_other_beliefs_gives_the_same_values():
     task, b0 = bench("emptyroom/emptyroom_d8-g4")
     mask = relevant_mask(task)
@@ -91,6 +95,7 @@ def test_a_table_grown_from_other_beliefs_gives_the_same_values():
     assert len(shared.tables[0].dist) > 1
 
 
+@needs_shared
 def test_over_the_cap_a_pattern_counts_zero():
     task, b0 = bench("emptyroom/emptyroom_d8-g4")
     mask = relevant_mask(task)
@@ -100,6 +105,7 @@ def test_over_the_cap_a_pattern_counts_zero():
     assert ProjectionTable(task, p, [a.cost for a in task.actions], cap=5).value(b0) == 0
 
 
+@needs_shared
 def test_a_table_on_trial_gives_up_on_state_checks():
     """safe-10: one pattern, the whole task; 10 actions on beliefs of up to 10 states."""
     task, b0 = bench("safe/safe_safe-10")
@@ -112,6 +118,7 @@ def test_a_table_on_trial_gives_up_on_state_checks():
     assert trial.checks > trial.max_checks >= trial.checks - 10 * 10
 
 
+@needs_shared
 def test_images_of_a_given_up_pattern_are_not_tried_again(monkeypatch):
     """uts_k-05: B0 (a world at each node) is fixed by every swap of nodes, so the
     closure of visited(n2) overflows as that of visited(n1) does; with the symmetries
@@ -140,6 +147,7 @@ BFS_INSTANCES = ["bt/bomb_b5-t5", "coins/coins_p-01", "comm/comm_c-01", "safe/sa
                  "logistics/logistics_p-p2-2-2", "blocksworld/ipc08-blocks-2", "grid/grid_small_rnd_k2_s1"]
 
 
+@needs_shared
 @pytest.mark.parametrize("name", BFS_INSTANCES)
 def test_never_above_the_breadth_first_optimum(name):
     """On B0 and on beliefs one or two steps from it (unit costs)."""
@@ -157,6 +165,7 @@ def test_never_above_the_breadth_first_optimum(name):
         layer = sorted(set(nxt), key=sorted)[:6]
 
 
+@needs_shared
 @pytest.mark.parametrize("name", ["comm/comm_c-03", "logistics/logistics_p-p2-2-2", "emptyroom/emptyroom_d8-g4"])
 def test_saturated_costs_keep_every_value(name):
     """Rebuilt from scratch under its saturated costs, a table gives the values it
@@ -174,6 +183,7 @@ def test_saturated_costs_keep_every_value(name):
         assert all(again.value(b) == v for b, v in list(t.dist.items())[:300])
 
 
+@needs_shared
 def test_comm_gets_the_stage_advances_once():
     # comm_c-08: nine packets, each needs obtain, certify, request-copy, obtain,
     # certify at its own stage (5 each, whether or not it is noisy), and the stages

@@ -8,7 +8,7 @@ compiled greedy representative against Symmetries._greedy."""
 from __future__ import annotations
 
 import pytest
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from helpers import cff_files, ground_texts, grounded, reachable_beliefs
 
 from proassist.ground.task import holds
@@ -67,6 +67,7 @@ def check_successors(task, beliefs):
             assert all(space.key(nb) == nk for (_, nb), (_, nk) in zip(got, space.successors(k)))
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", INSTANCES)
 def test_successors_and_keys_as_defined_either_way(inst):
     _, ct, ib = grounded(*cff_files(BENCH / inst))
@@ -96,6 +97,7 @@ def test_disjunctive_precondition_and_merged_worlds():
         assert atoms(succ(space, after_a, "(d)")) == {frozenset({"(p)", "(r)"})}
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["uts/uts_k-04", "uts/uts_k-05", "bt/bomb_b5-t5", "safe/safe_safe-10",
                                   "logistics/logistics_p-p4-3-3", "bt/bomb_b10-t10"])
 def test_compiled_greedy_representative_is_the_python_one(inst):
@@ -110,6 +112,7 @@ def test_compiled_greedy_representative_is_the_python_one(inst):
         assert python.greedy(python.key(b), sym)[:2] == (rb, swaps)
 
 
+@needs_shared
 def test_kept_successors_and_states_start_again_alike(monkeypatch):
     """With room for one kept successor, and every state forgotten at each new search,
     both spaces still give the definition's successors; keys of a forgotten numbering

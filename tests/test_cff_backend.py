@@ -11,7 +11,7 @@ import time
 import pytest
 from cff_dialect import atoms_of, dialect_violations, read_back
 from cff_fakes import fake_binary, plan_output, printing, running_with_tag, tag_children
-from conftest import BENCH, REPO
+from conftest import BENCH, REPO, needs_shared
 
 from proassist.belief.initial import InitialBelief
 from proassist.belief.update import replay
@@ -25,7 +25,7 @@ from proassist.planners.interface import relevant_mask
 from proassist.runs.solve import human_model
 from proassist.validate.conformant import validate_conformant
 
-BOMB = BENCH / "bt" / "bomb_b5-t1"
+pytestmark = needs_shared  # every test plans on bomb_b5-t1 of the bench
 # bomb_b5-t1: five packages, one toilet that clogs; dunk each, flushing in between.
 GOOD = []
 for i in range(1, 6):
@@ -35,7 +35,8 @@ GOOD_GROUND = [f"({step.lower()})" for step in GOOD]
 
 @pytest.fixture(scope="module")
 def bomb():
-    model = load_conformant(str(BOMB / "domain.pddl"), str(BOMB / "problem.pddl"))
+    folder = BENCH / "bt" / "bomb_b5-t1"
+    model = load_conformant(str(folder / "domain.pddl"), str(folder / "problem.pddl"))
     ct = ground_conformant(model)
     return model, ct.task, InitialBelief(ct.init).states()
 

@@ -14,7 +14,7 @@ import subprocess
 import pytest
 from cff_fakes import compat_wrapper, printing, running_with_tag, tag_children
 from click.testing import CliRunner
-from conftest import BENCH, REPO
+from conftest import BENCH, REPO, needs_shared
 
 from proassist.belief.initial import InitialBelief
 from proassist.belief.update import replay
@@ -48,6 +48,7 @@ def cff(binary, args):
 
 
 # ------------------------------------------------------ the backend driving the real process
+@needs_shared
 def test_initial_beliefs_through_the_compatible_mode(compat):
     model, task, init = bench("bt/bomb_b5-t1")
     with make_planner("cff", task, Limits(time_s=60), model=model, binary=compat) as p:
@@ -61,6 +62,7 @@ def test_initial_beliefs_through_the_compatible_mode(compat):
         assert ref.solve_init(init).status == UNSOLVABLE
 
 
+@needs_shared
 def test_node_beliefs_through_the_compatible_mode_in_parallel(compat):
     """MA-COPP beliefs after robot steps, and non-product beliefs (world atoms):
     each answer agrees with the optimal reference planner on solvability, and no
@@ -84,6 +86,7 @@ def test_node_beliefs_through_the_compatible_mode_in_parallel(compat):
                     assert r.cost >= want.cost
 
 
+@needs_shared
 def test_a_compatible_run_past_the_limit_is_a_limit_and_leaves_nothing_running(compat, monkeypatch):
     model, task, init = bench("dispose/dispose-10-01")  # native satisficing: no plan in 60 s
     tag = tag_children(monkeypatch)
@@ -117,6 +120,7 @@ def test_goal_simplified_and_syntax_errors_like_conformant_ff(compat, tmp_path):
     assert res.returncode == 1 and res.stdout == "" and "p.pddl:1:" in res.stderr
 
 
+@needs_shared
 def test_optimal_on_request(compat):
     d = BENCH / "comm" / "comm_c-01"
     res = cff(compat, ["--mode", "optimal", "-o", str(d / "domain.pddl"), "-f", str(d / "problem.pddl")])
@@ -149,6 +153,7 @@ def test_solve_the_running_example_with_the_cff_backend(compat, tmp_path):
     assert rec["unassisted_cost"] >= optimum
 
 
+@needs_shared
 def test_evaluate_and_conformant_with_the_cff_backend(compat, tmp_path, monkeypatch):
     plan = tmp_path / "r.plan"
     plan.write_text("(move hall b)\n(pick medkit b)\n(move b hall)\n(show)\n")

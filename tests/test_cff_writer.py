@@ -14,11 +14,12 @@ from __future__ import annotations
 import pytest
 
 from cff_dialect import ComponentAtoms, atoms_of, dialect_violations, read_back
-from conftest import BENCH
-from helpers import bench_instances, cff_files, grounded, instance_id
+from conftest import BENCH, needs_shared
+from helpers import bench_instances, bench_params, cff_files, grounded, instance_id
 from proassist.belief.encode import encode_belief, encode_product, write_conformant, write_encoded
 from proassist.ground.task import mask_of
 
+pytestmark = needs_shared  # every test reads the bench
 INSTANCES = [instance_id(f) for f in bench_instances()]
 LISTED = 2000
 # Our reader's B0 enumeration takes seconds per thousand world clauses (blocksworld's
@@ -32,7 +33,7 @@ def test_the_bench_is_all_there():
     assert len(INSTANCES) == 122  # bench/conformant/README.md
 
 
-@pytest.mark.parametrize("inst", INSTANCES)
+@pytest.mark.parametrize("inst", bench_params(INSTANCES))
 def test_b0_written_from_components_reads_back_the_same(inst):
     model, ct, ib = grounded(*cff_files(BENCH / inst))
     task = ct.task
@@ -57,7 +58,7 @@ def test_b0_written_from_components_reads_back_the_same(inst):
     # same size, same projections on a partition of the atoms: the same belief
 
 
-@pytest.mark.parametrize("inst", INSTANCES)
+@pytest.mark.parametrize("inst", bench_params(INSTANCES))
 def test_listed_b0_reads_back_the_same(inst):
     model, ct, ib = grounded(*cff_files(BENCH / inst))
     task = ct.task

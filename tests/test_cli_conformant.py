@@ -12,11 +12,11 @@ import sys
 import pytest
 from click.testing import CliRunner
 
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from proassist.planners import DEFAULT_PLANNER
 from proassist.cli import main
 
-BOMB = BENCH / "bt" / "bomb_b5-t1"
+BOMB = BENCH / "bt" / "bomb_b5-t1" if BENCH else None  # read by the tests that need the data only
 CONTRACT_KEYS = {"status", "plan", "cost", "belief_size", "time_s", "planner"}
 
 
@@ -33,6 +33,7 @@ def as_json(result) -> dict:
 
 
 class TestConformant:
+    @needs_shared
     def test_plan_exit_0_and_json_contract(self):
         r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", "--json")
         assert r.exit_code == 0, r.output
@@ -43,19 +44,23 @@ class TestConformant:
         assert all(re.fullmatch(r"\((dunk bomb\d toilet1|flush toilet1)\)", a) for a in rec["plan"])
         assert isinstance(rec["time_s"], (int, float)) and rec["time_s"] >= 0
 
+    @needs_shared
     def test_o_f_form_and_text_output(self):
         r = run("conformant", "-o", BOMB / "domain.pddl", "-f", BOMB / "problem.pddl")
         assert r.exit_code == 0
         assert "plan: 9 steps, cost 9" in r.stdout and f"belief: 32 states; planner: {DEFAULT_PLANNER}" in r.stdout
 
+    @needs_shared
     def test_files_in_the_other_order(self):
         r = run("conformant", BOMB / "problem.pddl", BOMB / "domain.pddl", "--json")
         assert r.exit_code == 0 and as_json(r)["cost"] == 9
 
+    @needs_shared
     def test_ipc_dialect(self):
         r = run("conformant", BOMB / "orig" / "d.pddl", BOMB / "orig" / "p.pddl", "--json")
         assert r.exit_code == 0 and as_json(r)["belief_size"] == 32
 
+    @needs_shared
     def test_unsolvable_exit_1(self):
         d = BENCH / "uts" / "uts_r-01"
         r = run("conformant", d / "domain.pddl", d / "problem.pddl", "--json")
@@ -63,6 +68,7 @@ class TestConformant:
         rec = as_json(r)
         assert rec["status"] == "unsolvable" and rec["plan"] == [] and rec["cost"] is None
 
+    @needs_shared
     def test_limit_exit_3(self):
         r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", "--max-expansions", "0", "--json")
         assert r.exit_code == 3 and as_json(r)["status"] == "limit"
@@ -70,6 +76,7 @@ class TestConformant:
         r = run("conformant", d / "domain.pddl", d / "problem.pddl", "--time-limit", "0.3")
         assert r.exit_code == 3 and "no answer: time limit" in r.stdout
 
+    @needs_shared
     def test_bad_pddl_exit_2_with_location(self, write):
         text = (BOMB / "domain.pddl").read_text()
         assert text.splitlines()[10] == "    (nclogged ?toilet)"
@@ -79,11 +86,13 @@ class TestConformant:
         assert r.stderr == f"{dom}:11:5: predicate 'nclogged' takes 1 argument(s), found 2\n"
         assert "Traceback" not in r.output
 
+    @needs_shared
     def test_belief_over_the_cap_exit_2(self):
         # the reference planner needs the belief's states listed
         r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", "--max-belief", "10", "--planner", "reference")
         assert r.exit_code == 2 and "initial belief too large: 32 states exceed the cap of 10" in r.stderr
 
+    @needs_shared
     def test_usage_errors_exit_2(self, tmp_path):
         r = run("conformant", BOMB / "domain.pddl")
         assert r.exit_code == 2 and "give a domain and a problem" in r.stderr
@@ -95,6 +104,7 @@ class TestConformant:
                 write("p.pddl", "(define (problem q) (:domain d) (:init) (:human-init (p)) (:goal (p)))"))
         assert r.exit_code == 2 and "this is an MA-COPP problem" in r.stderr
 
+    @needs_shared
     def test_plan_out_validates(self, tmp_path):
         plan = tmp_path / "plan.txt"
         r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", "--plan-out", plan)
@@ -103,6 +113,7 @@ class TestConformant:
         assert r.exit_code == 0 and r.stdout.startswith("valid: 9 steps, cost 9, checked on 32 states")
 
 
+@needs_shared
 class TestValidateConformant:
     def test_invalid_plan_exit_1(self, write):
         plan = write("plan.txt", "(dunk bomb1 toilet1)\n(dunk bomb2 toilet1)\n")
@@ -129,6 +140,7 @@ class TestValidateConformant:
         assert r.exit_code == 2 and "cannot read plan" in r.stderr
 
 
+@needs_shared
 def test_a_real_process_exits_2_without_traceback(write):
     """The real process: exit status and stderr as a shell sees them."""
     prob = write("p.pddl", (BOMB / "problem.pddl").read_text().replace("(:goal", "(:goal (armed bomb9)) (:foo", 1))
@@ -138,6 +150,7 @@ def test_a_real_process_exits_2_without_traceback(write):
     assert re.match(rf"^{re.escape(prob)}:\d+:\d+: ", p.stderr) and "Traceback" not in p.stderr
 
 
+@needs_shared
 def test_memory_limit_is_a_limit_exit_3():
     """A search that outgrows --memory-limit answers "memory limit" with exit 3 instead
     of being killed (a real process: the cap is the process's own). ipc08-blocks-4's
@@ -151,6 +164,7 @@ def test_memory_limit_is_a_limit_exit_3():
     assert rec["status"] == "limit" and rec["message"] == "memory limit" and rec["time_s"] < 120
 
 
+@needs_shared
 def test_memory_error_outside_a_search_exit_3(monkeypatch):
     def exhausted(*args, **kwargs):
         raise MemoryError
@@ -161,6 +175,7 @@ def test_memory_error_outside_a_search_exit_3(monkeypatch):
     assert r.exit_code == 3 and "out of memory" in r.stderr and "Traceback" not in r.stderr
 
 
+@needs_shared
 @pytest.mark.parametrize("cap, stored", [([], None), (["--memory-limit", "2"], None), (["--memory-limit", "0"], 2_000_000)])
 def test_stored_beliefs_are_limited_only_without_a_memory_cap(monkeypatch, cap, stored):
     """Under a memory cap the cap alone stops a search (ipc08-blocks-4 stopped at the

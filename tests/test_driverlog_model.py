@@ -14,7 +14,7 @@ import subprocess
 import sys
 
 import pytest
-from conftest import DRIVERLOG, REPO
+from conftest import DRIVERLOG, REPO, needs_shared
 
 from proassist.belief.initial import InitialBelief
 from proassist.belief.update import ReplayError, replay
@@ -110,6 +110,7 @@ def lifted_reaches_goal(name: str, robot_plan, human_plan) -> bool:
 
 
 # ------------------------------------------------------------------ every problem
+@needs_shared
 def test_committed_problems_are_what_the_generator_writes(tmp_path):
     script = REPO / "scripts" / "gen_driverlog.py"
     done = subprocess.run([sys.executable, str(script), "--ipc", str(DRIVERLOG), "--out", str(tmp_path)],

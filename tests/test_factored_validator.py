@@ -7,7 +7,7 @@ from __future__ import annotations
 import random
 
 import pytest
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from helpers import cff_files
 from test_validator import DOMAIN, PROBLEM, check
 
@@ -36,23 +36,27 @@ def dunk_all(n: int, skip=(), flush_skip=()) -> list:
 
 
 class TestLargeBeliefs:
+    @needs_shared
     def test_bomb_factors_into_one_component_per_bomb(self):
         m = bomb(100)
         fact = factor_init(LiftedModel(m.problem.vocab, {}), m.problem.init, 10)
         assert len(fact.atoms) == 100 and all(len(s) == 2 for s in fact.solutions)
         assert fact.size == 2 ** 100 and ("nclogged", ("toilet1",)) in fact.base
 
+    @needs_shared
     def test_accepts_the_dunk_and_flush_plan_on_2_to_the_100_states(self):
         m = bomb(100)
         v = validate_conformant(m.domain, m.problem, dunk_all(100))
         assert v.valid and v.cost == 199 and v.states == 2 ** 100
         assert v.message.startswith("factored check: 101 worlds")
 
+    @needs_shared
     def test_rejects_a_plan_that_forgets_one_bomb(self):
         m = bomb(100)
         v = validate_conformant(m.domain, m.problem, dunk_all(100, skip={37}))
         assert not v.valid and "goal does not hold" in v.message and "(armed bomb37)" in v.message
 
+    @needs_shared
     def test_rejects_a_plan_that_forgets_a_flush(self):
         m = bomb(100)
         v = validate_conformant(m.domain, m.problem, dunk_all(100, flush_skip={60}))
@@ -92,6 +96,7 @@ def mutations(plan: list, rng: random.Random, n: int = 8) -> list:
     return out
 
 
+@needs_shared
 @pytest.mark.parametrize("name", AGREEMENT)
 def test_factored_agrees_with_every_state(name):
     dom, prob = cff_files(BENCH / name)
@@ -107,6 +112,7 @@ def test_factored_agrees_with_every_state(name):
     assert verdicts[0]  # the planner's plan; the mutants are mostly invalid
 
 
+@needs_shared
 @pytest.mark.parametrize("name", AGREEMENT[:6])
 def test_compiled_apply_agrees_with_the_effect_semantics(name):
     """LiftedModel.apply flattens each ground action's effect once; it must give the same

@@ -16,7 +16,7 @@ import random
 import re
 import traceback
 
-from conftest import BENCH, REPO
+from conftest import BENCH, REPO, needs_shared
 from proassist.belief.initial import InitialBelief
 from proassist.ground.conformant import ground_conformant
 from proassist.ground.macopp import ground_macopp
@@ -138,6 +138,7 @@ def _run(kind: str, paths: dict) -> None:
         validate_conformant(model.domain, model.problem, [], CAP)
 
 
+@needs_shared
 def test_every_malformed_input_ends_in_input_error(tmp_path):
     rng = random.Random(SEED)
     units = _units()

@@ -10,7 +10,7 @@ import itertools
 import random
 
 import pytest
-from conftest import BENCH, DRIVERLOG, REPO
+from conftest import BENCH, DRIVERLOG, REPO, needs_shared
 from helpers import belief_atoms, cff_files, grounded, ipc_files, state_atoms
 
 from proassist.belief.initial import InitialBelief
@@ -264,6 +264,7 @@ def compare_walks(task, model: LiftedModel, domain, starts, rng, steps: int, che
     return compared
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", WALK_INSTANCES)
 @pytest.mark.parametrize("dialect", ["cff", "ipc"])
 def test_ground_semantics_match_the_lifted_semantics(inst, dialect):
@@ -287,6 +288,7 @@ def test_hand_domains_match_the_lifted_semantics(dom, prob):
     assert compare_walks(ct.task, lifted, d, [s0] * 5, random.Random(1), steps=10, check_pruned=True) > 0
 
 
+@needs_shared
 @pytest.mark.parametrize("problem", ["pfile1", "pfile4", "pfile9"])
 def test_ipc_driverlog_ground_semantics_match_the_lifted_semantics(problem):
     """The classical IPC-2002 Driverlog (the grounding benchmark's problems)."""
@@ -312,6 +314,7 @@ def test_driverlog_ground_semantics_match_the_lifted_semantics(problem):
     assert compare_walks(robot_task, lifted, m.robot, [inst.init_state], rng, steps=15, check_pruned=True) > 0
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", WALK_INSTANCES)
 def test_goal_and_b0_agree_with_the_lifted_model(inst):
     """The ground goal DNF and the lifted goal formula decide alike on every B0 state."""

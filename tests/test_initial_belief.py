@@ -9,7 +9,8 @@ of validate/lifted.py; the cap refuses large beliefs with a clear message.
 from __future__ import annotations
 
 import pytest
-from helpers import belief_atoms, bench_instances, cff_files, grounded, instance_id, ipc_files
+from conftest import needs_shared
+from helpers import belief_atoms, bench_instances, bench_params, cff_files, grounded, instance_id, ipc_files
 
 from proassist.belief.errors import BeliefTooLarge
 from proassist.belief.initial import InconsistentInit, InitialBelief
@@ -122,6 +123,7 @@ class TestByHand:
         assert info.value.size == 32 and isinstance(info.value, InputError)
 
 
+@needs_shared
 def test_huge_beliefs_are_sized_without_being_built():
     # bomb_b100-t1: 100 independent (oneof (armed b) (narmed b)) groups -> 2^100 states
     folder = [f for f in bench_instances() if f.name == "bomb_b100-t1"][0]
@@ -133,6 +135,7 @@ def test_huge_beliefs_are_sized_without_being_built():
     assert f"{2**100} states exceed the cap of 1000000" in str(info.value)
 
 
+@needs_shared
 def test_a_component_over_the_cap_stops_enumeration():
     # blocks-5: the on/clear/holding constraints tie every fluent into one component of 1674 states
     folder = [f for f in bench_instances() if f.name == "ipc08-blocks-5"][0]
@@ -143,7 +146,8 @@ def test_a_component_over_the_cap_stops_enumeration():
 
 
 # ------------------------------------------------------------ the bench
-@pytest.mark.parametrize("folder", bench_instances(), ids=instance_id)
+@needs_shared
+@pytest.mark.parametrize("folder", bench_params(bench_instances()), ids=instance_id)
 def test_both_dialects_give_the_same_b0(folder):
     _, ct_c, ib_c = grounded(*cff_files(folder))
     _, ct_i, ib_i = grounded(*ipc_files(folder))
@@ -156,7 +160,8 @@ def _small(folder) -> bool:
     return grounded(*cff_files(folder))[2].size <= 2000
 
 
-@pytest.mark.parametrize("folder", [f for f in bench_instances() if _small(f)], ids=instance_id)
+@needs_shared
+@pytest.mark.parametrize("folder", bench_params([f for f in bench_instances() if _small(f)]), ids=instance_id)
 def test_b0_agrees_with_the_lifted_enumerator(folder):
     """The validator's enumerator shares nothing with grounding or InitialBelief."""
     for files in (cff_files(folder), ipc_files(folder)):
@@ -165,6 +170,7 @@ def test_b0_agrees_with_the_lifted_enumerator(folder):
         assert set(lifted) == belief_atoms(ct.task, ib.states())
 
 
+@needs_shared
 def test_sizes_of_some_bench_beliefs_by_hand():
     """Sizes counted by hand from the IPC problem files (orig/)."""
     sizes = {f.name: grounded(*cff_files(f))[2].size for f in bench_instances()}

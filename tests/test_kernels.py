@@ -13,7 +13,7 @@ from __future__ import annotations
 import time
 
 import pytest
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from helpers import cff_files, ground_texts, grounded, reachable_beliefs
 
 from proassist.planners import Limits
@@ -50,6 +50,7 @@ def test_built():
     assert kernels.built()
 
 
+@needs_shared
 @pytest.mark.parametrize("keep_ties", [False, True])
 @pytest.mark.parametrize("name", FAMILIES)
 def test_lmcut_same_values_and_cuts_as_the_python_code(name, keep_ties):
@@ -65,6 +66,7 @@ def test_lmcut_same_values_and_cuts_as_the_python_code(name, keep_ties):
     assert positive  # the comparison saw real cuts
 
 
+@needs_shared
 @pytest.mark.parametrize("name", FAMILIES)
 def test_hmax_same_values_as_the_python_code(name):
     task, states = walk_states(name)
@@ -75,6 +77,7 @@ def test_hmax_same_values_as_the_python_code(name):
     assert any(0 < v < INF for v in values)
 
 
+@needs_shared
 @pytest.mark.parametrize("cap, budget", [(5_000, 2_000_000), (40, 10**9)])
 @pytest.mark.parametrize("name", FAMILIES)
 def test_hstar_same_values_and_work_as_the_python_code(name, cap, budget):
@@ -90,6 +93,7 @@ def test_hstar_same_values_and_work_as_the_python_code(name, cap, budget):
     assert python.memo or python.overflows  # explored, or given up on
 
 
+@needs_shared
 def test_hstar_exploration_stops_at_the_deadline():
     task, states = walk_states("bt/bomb_b10-t10", 1)  # a space of thousands of states
     h = HStar(task, compiled=True)
@@ -108,6 +112,7 @@ def test_dead_end_has_no_cuts():
         assert HMax(task, compiled=compiled)(s) == INF
 
 
+@needs_shared
 @pytest.mark.parametrize("name", ["uts/uts_k-04", "logistics/logistics_p-p2-3-3", "dispose/dispose-04-01",
                                   "grid/grid_small_rnd_k2_s1", "blocksworld/ipc08-blocks-3"])
 def test_reference_planner_the_same_with_either(name, monkeypatch):

@@ -9,7 +9,7 @@ from __future__ import annotations
 import random
 
 import pytest
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from helpers import bfs_length, cff_files, ground_texts, grounded
 
 from proassist.planners.reference import hstar
@@ -74,6 +74,7 @@ ADMISSIBILITY = ["bt/bomb_b5-t5", "uts/uts_k-04", "dispose/dispose-04-01", "coin
                  "safe/safe_safe-30", "logistics/logistics_p-p2-2-2", "grid/grid_small_rnd_k2_s1"]
 
 
+@needs_shared
 @pytest.mark.parametrize("name", ADMISSIBILITY)
 def test_never_above_the_exact_distance(name):
     folder = BENCH / name
@@ -117,6 +118,7 @@ class FromScratch(LMCut):
         return super()._compute(s)
 
 
+@needs_shared
 @pytest.mark.parametrize("keep_ties", [False, True])
 @pytest.mark.parametrize("name", ADMISSIBILITY)
 def test_incremental_h_max_equals_h_max_anew(name, keep_ties):
@@ -131,6 +133,7 @@ def test_incremental_h_max_equals_h_max_anew(name, keep_ties):
 
 
 # ------------------------------------------------ the belief's landmark bound
+@needs_shared
 def test_safe_needs_every_combination():
     # safe-n: one world per right combination, each world's one landmark is trying it
     _, ct, ib = grounded(*cff_files(BENCH / "safe" / "safe_safe-30"))
@@ -139,6 +142,7 @@ def test_safe_needs_every_combination():
     assert h.belief(b0) == 1 and landmark_bound(h.lmcut, b0) == 30
 
 
+@needs_shared
 @pytest.mark.parametrize("name", ["dispose/dispose-04-01", "uts/uts_k-04", "safe/safe_safe-10",
                                   "logistics/logistics_p-p2-3-2"])
 def test_unit_cost_packing_equals_the_general_partitioning(name):
@@ -163,6 +167,7 @@ def test_unit_cost_packing_equals_the_general_partitioning(name):
     assert seen
 
 
+@needs_shared
 def test_uts_cuts_without_the_start_that_needs_a_travel_first():
     """uts_k-02 (four nodes, all joined): from the world at n1, LM-cut's cut for
     visiting y is {start(y), travel(., y)}, but start(y) visits y only after a travel
@@ -188,6 +193,7 @@ BFS_INSTANCES = ["bt/bomb_b5-t5", "coins/coins_p-01", "comm/comm_c-01", "safe/sa
                  "logistics/logistics_p-p2-2-2", "blocksworld/ipc08-blocks-2"]
 
 
+@needs_shared
 @pytest.mark.parametrize("name", BFS_INSTANCES)
 def test_landmark_bound_never_exceeds_the_breadth_first_optimum(name):
     """On B0 and on every belief one or two steps from it (unit costs)."""
@@ -206,6 +212,7 @@ def test_landmark_bound_never_exceeds_the_breadth_first_optimum(name):
         layer = sorted(set(nxt), key=sorted)[:6]
 
 
+@needs_shared
 def test_h_star_falls_back_once_its_budget_is_spent(monkeypatch):
     # bomb_b10-t10: each state's space overflows the cap; with no budget left
     # HStar answers max(h_max, LM-cut) at once, which is exact here (one dunk per armed bomb)

@@ -7,8 +7,10 @@ import json
 
 from click.testing import CliRunner
 
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from proassist.cli import main
+
+pytestmark = needs_shared  # every test runs an instance of the bench
 
 
 def run(*args):

@@ -7,7 +7,7 @@ from __future__ import annotations
 import random
 
 import pytest
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 
 from proassist.ground.task import TRUE_DNF, CondEffect, GroundAction, Task, holds, mask_of
 from proassist.planners import LIMIT, SOLVED, UNSOLVABLE, Limits, make_planner
@@ -127,6 +127,7 @@ def _files(name):
     return str(BENCH / name / "domain.pddl"), str(BENCH / name / "problem.pddl")
 
 
+@needs_shared
 @pytest.mark.parametrize("name", SMALL)
 def test_bench_optimal_costs_equal_reference(name):
     ref = run_conformant(*_files(name), ConformantConfig(planner=PlannerConfig("reference"), time_limit=30))
@@ -141,6 +142,7 @@ PRODUCT = ["bt/bomb_b10-t5", "comm/comm_c-05", "coins/coins_p-08", "dispose/disp
            "logistics/logistics_p-p2-3-3", "ring/ring2_r4", "grid/grid_small_rnd_k3_s2", "cube/cube_d5-g3"]
 
 
+@needs_shared
 @pytest.mark.parametrize("name", PRODUCT)
 def test_bench_satisficing_plans_pass_the_validator(name):
     rec = run_conformant(*_files(name), ConformantConfig(planner=PlannerConfig("native", mode="satisficing"), time_limit=30))
@@ -167,6 +169,7 @@ def test_product_beliefs_match_the_listed_belief(seed):
             assert x.cost == r.cost and simulate_ok(task, init.states(), x.plan)
 
 
+@needs_shared
 def test_adds_win_so_emptyroom_d8_g4_is_solvable():
     # Conformant-FF calls it unsolvable (its "add and delete the same fact" rule); with adds
     # winning there is a plan. Checked on all 65025 states with the ground task's semantics
@@ -185,6 +188,7 @@ def test_adds_win_so_emptyroom_d8_g4_is_solvable():
 LARGE = ["bt/bomb_b50-t1", "ring/ring-15", "comm/comm_c-18", "coins/coins_p-18"]
 
 
+@needs_shared
 @pytest.mark.parametrize("name", LARGE)
 def test_plans_for_beliefs_too_large_to_list_hold_on_sampled_states(name):
     # beyond the validator's reach: the plan is run, with the ground task's Python semantics,

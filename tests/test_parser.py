@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import pytest
 
-from conftest import BENCH
-from helpers import bench_instances, cff_files, instance_id, ipc_files
+from conftest import BENCH, needs_shared
+from helpers import bench_instances, bench_params, cff_files, instance_id, ipc_files
 from proassist.pddl import PDDLError, load_domain, parse_domain, parse_problem
 from proassist.pddl import ast
 from proassist.pddl.errors import InputError
@@ -517,7 +517,8 @@ IPC_INIT = ("(define (problem q) (:domain b) (:init (and (lit) (not (on c)) (one
 
 
 # ------------------------------------------------------ the bench, both dialects
-@pytest.mark.parametrize("folder", bench_instances(), ids=instance_id)
+@needs_shared
+@pytest.mark.parametrize("folder", bench_params(bench_instances()), ids=instance_id)
 def test_bench_instance_parses_in_both_dialects(folder):
     cff = load_conformant(*cff_files(folder))
     ipc = load_conformant(*ipc_files(folder))
@@ -533,6 +534,7 @@ def test_bench_instance_parses_in_both_dialects(folder):
     assert cff.domain.name == cff.problem.domain_name
 
 
+@needs_shared
 def test_only_the_ring_originals_name_another_domain():
     """Noteworthy (docs/pddl-frontend.md): the IPC ring problems say (:domain ring-d-N)
     for a domain called ring; like most planners we do not insist on the name."""
@@ -544,5 +546,6 @@ def test_only_the_ring_originals_name_another_domain():
     assert odd == [f"ring/ring-{n}" for n in (10, 15, 20, 25, 30, 35)]
 
 
+@needs_shared
 def test_bench_is_all_there():
     assert len(bench_instances()) == 122 and (BENCH / "cff-reference.csv").exists()

@@ -10,7 +10,7 @@ from __future__ import annotations
 import time
 
 import pytest
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from helpers import bfs_length, cff_files, cff_reference, grounded, ipc_files, state_atoms
 
 from proassist.belief.initial import InitialBelief
@@ -121,6 +121,7 @@ class TestByHand:
         assert planner.solve(set(b0)) is first and planner.cache_hits == 1 and planner.queries == 2
 
 
+@needs_shared
 def test_time_limit_is_kept_while_h_star_explores():
     """bomb_b10-t10: h* alone needs minutes here (its B0 states reach large spaces)."""
     _, ct, ib = grounded(*cff_files(BENCH / "bt" / "bomb_b10-t10"))
@@ -136,6 +137,7 @@ BFS_INSTANCES = ["bt/bomb_b5-t5", "blocksworld/ipc08-blocks-2", "coins/coins_p-0
                  "emptyroom/emptyroom_d4-g2", "cube/cube_d3-g2", "logistics/logistics_p-p2-2-2"]
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", BFS_INSTANCES)
 def test_optimum_equals_breadth_first_search(inst):
     model, ct, ib = grounded(*cff_files(BENCH / inst))
@@ -162,6 +164,7 @@ SOLVED_FAST = [  # each solved in about 2 s or less when measured (docs/referenc
 ]
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", SOLVED_FAST)
 def test_small_bench_instance_solved_validated_and_no_longer_than_cff(inst):
     folder = BENCH / inst
@@ -178,6 +181,7 @@ def test_small_bench_instance_solved_validated_and_no_longer_than_cff(inst):
         assert len(r.plan) <= cff_length
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["uts/uts_r-01", "uts/uts_r-02"])
 def test_unsolvable_where_cff_says_so(inst):
     model, ct, ib = grounded(*cff_files(BENCH / inst))
@@ -215,6 +219,7 @@ def _reaches_goal(task, s) -> bool:
     return False
 
 
+@needs_shared
 @pytest.mark.parametrize("dialect", ["cff", "ipc"])
 def test_blocks5_is_unsolvable_because_b0_has_cyclic_towers(dialect):
     """ipc08-blocks-5 forbids 2- and 5-cycles of 'on' but not 3- and 4-cycles: 54 of the
@@ -233,6 +238,7 @@ def test_blocks5_is_unsolvable_because_b0_has_cyclic_towers(dialect):
     assert r.status == UNSOLVABLE
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["emptyroom/emptyroom_d16-g8", "emptyroom/emptyroom-d32-g16",
                                   "cube/cube_d11-g6", "cube/cube-d15-g7"])
 def test_room_and_cube_optima_in_closed_form(inst):
@@ -250,6 +256,7 @@ def test_room_and_cube_optima_in_closed_form(inst):
     assert r.status == SOLVED and r.cost == optimum
 
 
+@needs_shared
 def test_comm_c08_optimum_by_hand():
     """Nine packets, each noisy or not: whichever it is, a packet needs obtain, certify,
     request-copy, obtain, certify at its own stage (5 actions), and the stages must
@@ -264,6 +271,7 @@ def test_comm_c08_optimum_by_hand():
     assert v.valid and v.states == 512
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["uts/uts_l-05", "dispose/dispose-04-01"])
 def test_lmcut_tie_rule_is_the_one_with_the_larger_landmark_bound_at_the_start(inst):
     """uts_l's landmark bound at B0 is larger when LM-cut keeps its choices on ties,
@@ -278,6 +286,7 @@ def test_lmcut_tie_rule_is_the_one_with_the_larger_landmark_bound_at_the_start(i
     assert p.lmcut.keep_ties == (kept > highest) and p.h.lmcut is p.lmcut
 
 
+@needs_shared
 def test_lmcut_tie_rule_on_a_tie_at_the_start_is_decided_by_its_first_successors(monkeypatch):
     """logistics_p-p3-2-2's landmark bound at B0 is the same under both tie rules. Summed
     over B0's successors, keeping the choices gives more (separate LM-cut instances,

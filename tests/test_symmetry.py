@@ -7,7 +7,7 @@ from __future__ import annotations
 import random
 
 import pytest
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from helpers import bfs_length, cff_files, ground_texts, grounded, reachable_beliefs
 
 from proassist.ground.task import iter_bits
@@ -50,6 +50,7 @@ class TestWhichSwapsAreSymmetries:
         task, _ = ground_texts(VISIT, visit_problem("(visited a) (visited b) (visited c)"))
         assert Symmetries(task).classes == [["a", "b", "c"]]
 
+    @needs_shared
     def test_bench_classes(self):
         """uts_k: every node of a complete graph is alike; bomb_b10-t5: the packages,
         and the toilets; blocks: the goal names a tower, nothing is alike."""
@@ -58,6 +59,7 @@ class TestWhichSwapsAreSymmetries:
             _, ct, _ = grounded(*cff_files(BENCH / inst))
             assert sorted(map(len, Symmetries(ct.task).classes)) == sizes, inst
 
+    @needs_shared
     def test_uts_k_every_swap_of_nodes(self):
         _, ct, _ = grounded(*cff_files(BENCH / "uts" / "uts_k-03"))
         swaps = Symmetries(ct.task).swaps
@@ -66,6 +68,7 @@ class TestWhichSwapsAreSymmetries:
             frozenset((f"n{i}", f"n{j}")) for i in range(1, 7) for j in range(i + 1, 7)}
 
 
+@needs_shared
 class TestMirrors:
     def test_a_grid_mirrored_along_the_diagonal_of_robot_and_trash(self):
         """dispose-06-01: the robot starts on p3-3, the trash is on p2-2; nothing else is
@@ -100,6 +103,7 @@ class TestMirrors:
             assert Symmetries(ct.task).mirrors == [], inst
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["uts/uts_k-03", "logistics/logistics_p-p4-2-2", "bt/bomb_b10-t5",
                                   "dispose/dispose-04-01", "uts/uts_l-05", "logistics/logistics_p-p4-3-3"])
 def test_swap_on_bitsets_is_the_renaming_of_atoms(inst):
@@ -111,6 +115,7 @@ def test_swap_on_bitsets_is_the_renaming_of_atoms(inst):
             assert sw.state(s) == renamed_state(ct.task, s, sw.mapping)
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["uts/uts_k-02", "uts/uts_k-04", "logistics/logistics_p-p3-3-3",
                                   "uts/uts_l-05", "logistics/logistics_p-p4-3-3"])
 def test_representative_is_an_image_of_the_belief(inst):
@@ -124,6 +129,7 @@ def test_representative_is_an_image_of_the_belief(inst):
         assert image == set(rep)
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["uts/uts_k-02", "logistics/logistics_p-p3-3-3", "dispose/dispose-04-01"])
 def test_small_groups_give_one_representative_per_class(inst):
     """Up to WHOLE_GROUP elements the representative is canonical: any swap of the
@@ -136,6 +142,7 @@ def test_small_groups_give_one_representative_per_class(inst):
             assert sym.representative(frozenset(map(sw.state, b)))[0] == rep
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["uts/uts_k-02", "uts/uts_k-03", "coins/coins_p-01",
                                   "logistics/logistics_p-p2-2-4", "bt/bomb_b5-t5", "safe/safe_safe-5",
                                   "uts/uts_l-03", "dispose/dispose-03-01"])
@@ -154,6 +161,7 @@ def test_search_with_symmetries_keeps_the_optimum_and_plans_validate(inst):
     assert v.valid and v.cost == with_sym.cost, v.message
 
 
+@needs_shared
 def test_uts_k_04_needs_fewer_expansions_with_symmetries():
     """uts_k-04 (8 alike nodes): Conformant-FF's length is 22 (8 starts, 14 travels),
     the planner proves nothing shorter exists; without symmetries it did not finish
@@ -165,6 +173,7 @@ def test_uts_k_04_needs_fewer_expansions_with_symmetries():
     assert ReferencePlanner(ct.task, limits, symmetry=False).solve(ib.states()).status != SOLVED
 
 
+@needs_shared
 def test_representatives_do_not_depend_on_the_kept_images(monkeypatch):
     """Each swap keeps its images of states up to a share of IMAGES, then starts again;
     with room for one image only, every representative is the same."""

@@ -8,7 +8,7 @@ import re
 
 import pytest
 
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from proassist.pddl import parse_domain, parse_problem
 from proassist.pddl.errors import InputError
 from proassist.pddl.loader import load_conformant
@@ -111,6 +111,7 @@ class TestRejected:
         assert not v.valid and v.message == "the initial belief is empty"
 
 
+@needs_shared
 class TestBench:
     """bomb_b5-t1: five bombs, each maybe armed; dunking needs an unclogged toilet."""
 

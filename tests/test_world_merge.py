@@ -10,7 +10,7 @@ from __future__ import annotations
 import random
 
 import pytest
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from helpers import bfs_length, cff_files, cff_reference, ground_texts, grounded
 
 from proassist.belief.errors import BeliefTooLarge
@@ -78,6 +78,7 @@ def conformant_actions(task, belief) -> list:
     return [a for a in task.actions if all(a.applicable(s) for s in belief)]
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", MERGING)
 def test_random_walks_see_the_same_actions_and_goal(inst):
     _, ct, ib = grounded(*cff_files(BENCH / inst))
@@ -99,6 +100,7 @@ def test_random_walks_see_the_same_actions_and_goal(inst):
             assert merge(b) == m
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["ring/ring2_r2", "ring/ring2_r3"])
 def test_breadth_first_optimum_from_the_merged_belief(inst):
     _, ct, ib = grounded(*cff_files(BENCH / inst))
@@ -108,6 +110,7 @@ def test_breadth_first_optimum_from_the_merged_belief(inst):
     assert bfs_length(ct.task, merged) == bfs_length(ct.task, b0)
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["bt/bomb_b10-t5", "comm/comm_c-05", "coins/coins_p-08", "uts/uts_k-03"])
 def test_merged_components_give_the_merged_belief(inst):
     _, ct, ib = grounded(*cff_files(BENCH / inst))
@@ -116,6 +119,7 @@ def test_merged_components_give_the_merged_belief(inst):
     assert product_states(base, comps, 10**6) == p.project(ib.states())
 
 
+@needs_shared
 def test_a_belief_over_the_cap_is_solved_once_merged():
     """ring2_r7: 15,309 worlds, 896 once merged (which windows are locked matters only
     at the end); the plan is validated on all of them and no longer than Conformant-FF's."""
@@ -129,6 +133,7 @@ def test_a_belief_over_the_cap_is_solved_once_merged():
     assert v.valid and v.cost == r.cost <= cff_reference()["ring/ring2_r7"][1]
 
 
+@needs_shared
 def test_over_the_cap_even_merged_says_so():
     _, ct, _ = grounded(*cff_files(BENCH / "ring" / "ring2_r7"))
     with pytest.raises(BeliefTooLarge, match=r"initial belief \(15309 states, merged to 896\) too large: "
@@ -136,6 +141,7 @@ def test_over_the_cap_even_merged_says_so():
         ReferencePlanner(ct.task).solve_init(InitialBelief(ct.init, 100))
 
 
+@needs_shared
 def test_uts_k05_is_solved_once_meeting_worlds_merge():
     """uts_k-05 (10 nodes, a complete graph): 10 starts, then 18 travels gather the
     worlds at one node and tour from there — Conformant-FF's 28. Merged, the worlds that

@@ -10,7 +10,7 @@ import random
 import pytest
 
 from cff_dialect import atoms_of, dialect_violations, read_back
-from conftest import BENCH, REPO
+from conftest import BENCH, REPO, needs_shared
 from helpers import belief_atoms, cff_files, grounded, ipc_files
 from proassist.belief.encode import encode_belief, write_conformant
 from proassist.belief.initial import InitialBelief
@@ -162,12 +162,14 @@ FULL_B0 = ["bt/bomb_b5-t1", "bt/bomb_b10-t1", "coins/coins_p-08", "comm/comm_c-0
            "blocksworld/ipc08-blocks-3"]
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", FULL_B0)
 def test_bench_b0_round_trip(inst):
     model, ct, ib = grounded(*cff_files(BENCH / inst))
     round_trip(model.domain, model.problem, ct.task, ib.states())
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", FULL_B0 + ["blocksworld/ipc08-blocks-5", "ring/ring2_r6"])
 @pytest.mark.parametrize("size", [1, 2, 7, 40])
 def test_bench_random_subsets_round_trip(inst, size):
@@ -177,6 +179,7 @@ def test_bench_random_subsets_round_trip(inst, size):
     round_trip(model.domain, model.problem, ct.task, subset)
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", ["dispose/dispose-02-01", "blocksworld/ipc08-blocks-2", "ring/ring2_r3"])
 def test_writing_from_the_ipc_dialect(inst):
     """The IPC originals' (and ...)/(not ...)/formula oneofs come out in the CFF dialect."""
