@@ -24,15 +24,22 @@ import time
 
 REPO = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "tests"))
-from conftest import BENCH  # noqa: E402  (the one place that knows where shared data lives)
+from conftest import BENCH, HOW_TO_GET_SHARED, SHARED_PLACE  # noqa: E402  (conftest alone knows where shared data lives)
 
 VALIDATOR_TIMEOUT_S = 30.0
 PROASSIST = str(pathlib.Path(sys.executable).with_name("proassist"))
 
 
+def bench() -> pathlib.Path:
+    """The bench folder; without the benchmark data, an exit that says how to provide it."""
+    if BENCH is None:
+        sys.exit(f"{pathlib.Path(sys.argv[0]).name}: benchmark data not found in {SHARED_PLACE}: {HOW_TO_GET_SHARED}")
+    return BENCH
+
+
 def instances(only, hard_only=False):
     cff = load_cff()
-    for d in sorted(p for p in BENCH.iterdir() if p.is_dir()):
+    for d in sorted(p for p in bench().iterdir() if p.is_dir()):
         for inst in sorted(p for p in d.iterdir() if p.is_dir()):
             if only and d.name not in only and inst.name not in only:
                 continue
@@ -89,7 +96,7 @@ def run_one(inst: pathlib.Path, mode: str, time_limit: float, max_belief: int, c
 
 
 def load_cff():
-    with open(BENCH / "cff-reference.csv") as fh:
+    with open(bench() / "cff-reference.csv") as fh:
         return {(r["domain"], r["instance"]): r for r in csv.DictReader(fh)}
 
 
