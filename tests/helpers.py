@@ -9,7 +9,8 @@ import functools
 import pathlib
 import random
 
-from conftest import BENCH
+import pytest
+from conftest import BENCH, needs_shared
 
 from proassist.belief.initial import InitialBelief
 from proassist.ground.conformant import ground_conformant
@@ -19,8 +20,14 @@ from proassist.pddl.loader import ConformantModel, load_conformant
 
 
 def bench_instances() -> list:
-    """Every bench instance folder, sorted (``domain/instance``)."""
-    return sorted(p.parent for p in BENCH.glob("*/*/domain.pddl"))
+    """Every bench instance folder, sorted (``domain/instance``); none without the benchmark data."""
+    return sorted(p.parent for p in BENCH.glob("*/*/domain.pddl")) if BENCH else []
+
+
+def bench_params(values: list) -> list:
+    """``values`` (drawn from the bench) to parametrize over; without the benchmark data,
+    a single parameter that is skipped and says why, instead of an empty parametrization."""
+    return values if BENCH else [pytest.param(None, marks=needs_shared, id="no-benchmark-data")]
 
 
 def instance_id(folder: pathlib.Path) -> str:

@@ -12,10 +12,10 @@ import shutil
 import subprocess
 
 import pytest
-from click.testing import CliRunner
-
 from cff_release import release_files, shim_tools, tarball, tarball_with, write_release
+from click.testing import CliRunner
 from conftest import BENCH, REPO
+
 from proassist.cli import exits, main
 from proassist.planners.cff import recipe
 from proassist.planners.cff.output import ground_name, parse_answer

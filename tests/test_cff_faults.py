@@ -11,10 +11,10 @@ import re
 import subprocess
 
 import pytest
-from click.testing import CliRunner
-
 from cff_fakes import capturing, compat_wrapper, fake_binary, init_entries, plan_output, printing, strict_cff
+from click.testing import CliRunner
 from conftest import BENCH, REPO
+
 from proassist.belief.encode import write_conformant
 from proassist.belief.initial import InitialBelief
 from proassist.belief.update import replay

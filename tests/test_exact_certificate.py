@@ -6,10 +6,10 @@ from __future__ import annotations
 
 import json
 
-from click.testing import CliRunner
-
 from cff_fakes import compat_wrapper, fake_binary
+from click.testing import CliRunner
 from conftest import REPO
+
 from proassist.cli import main
 
 TOY = str(REPO / "tests" / "data" / "toy" / "p.pddl")

@@ -11,11 +11,11 @@ import random
 import subprocess
 import sys
 
-import pytest
-
 import circuit
+import pytest
 from conftest import REPO
 from helpers import simulate_ok, state_atoms
+
 from proassist.belief.initial import InitialBelief
 from proassist.belief.update import update
 from proassist.ground.conformant import ground_conformant

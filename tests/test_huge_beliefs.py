@@ -15,6 +15,7 @@ import time
 
 import pytest
 from click.testing import CliRunner
+from test_native_planner import random_task, simulate_ok
 
 from proassist.belief.initial import InitialBelief
 from proassist.cli import main
@@ -24,7 +25,6 @@ from proassist.ground.task import mask_of
 from proassist.pddl.loader import load_conformant
 from proassist.planners import Limits, make_planner
 from proassist.planners.native.planner import NativePlanner
-from test_native_planner import random_task, simulate_ok
 
 CELLS = 34  # c0 ... c33: 33 cells whose atom is unknown, so |B0| = 4 * 2^33
 

@@ -26,9 +26,9 @@ import subprocess
 import sys
 
 import pytest
-
 from conftest import REPO
 from helpers import state_atoms
+
 from proassist.belief.initial import InitialBelief
 from proassist.belief.update import replay, update
 from proassist.ground.macopp import TOKEN, VARIANT, ground_macopp
