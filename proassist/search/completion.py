@@ -29,6 +29,7 @@ from ..ground.task import Task, iter_bits
 from ..planners.base import INF
 from ..planners.reference.hmax import HMax
 from .evaluation import NodeEvaluator
+from .guidance import implied, weakened
 from .params import SearchParams
 from .tree import Node
 
@@ -95,18 +96,20 @@ def targets(inst: GroundInstance) -> tuple:
     """(R's unary relaxed operators, R's side goal as terms or None, the help target as
     terms or None). The help target is the positive part of H's goal (one term) that some
     action of R adds, with each term of R's side goal."""
-    side = None if inst.robot_goal is None else [tuple(iter_bits(pos)) for pos, _ in inst.robot_goal]
+    robot_goal = None if inst.robot_goal is None else implied(inst.robot_goal)  # formulas weakened, as in guidance
+    side = None if robot_goal is None else [tuple(iter_bits(pos)) for pos, _ in robot_goal]
+    human_goal = implied(inst.task.goal)
     added = 0
     for ra in inst.robot:
         for e in ra.action.effects:
             added |= e.add
     help_terms = None
-    if len(inst.task.goal) == 1 and inst.task.goal[0][0] & added:
-        mine = inst.task.goal[0][0] & added
-        help_terms = ([tuple(iter_bits(mine))] if inst.robot_goal is None
-                      else [tuple(iter_bits(mine | pos)) for pos, _ in inst.robot_goal])
-    goal = inst.robot_goal if inst.robot_goal is not None else ((0, 0),)
-    ops = HMax(Task(inst.task.fluents, inst.task.atoms, [ra.action for ra in inst.robot], goal,
+    if len(human_goal) == 1 and human_goal[0][0] & added:
+        mine = human_goal[0][0] & added
+        help_terms = ([tuple(iter_bits(mine))] if robot_goal is None
+                      else [tuple(iter_bits(mine | pos)) for pos, _ in robot_goal])
+    goal = robot_goal if robot_goal is not None else ((0, 0),)
+    ops = HMax(Task(inst.task.fluents, inst.task.atoms, [weakened(ra.action) for ra in inst.robot], goal,
                     index=inst.task.index))
     return ops, side, help_terms
 

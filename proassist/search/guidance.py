@@ -20,19 +20,19 @@ def side_goal_distance(inst: GroundInstance):
     """h_max(s) to R's side goal over R's actions, or None without a side goal."""
     if inst.robot_goal is None:
         return None
-    task = Task(inst.task.fluents, inst.task.atoms, [_weakened(ra.action) for ra in inst.robot],
-                _implied(inst.robot_goal), index=inst.task.index)
+    task = Task(inst.task.fluents, inst.task.atoms, [weakened(ra.action) for ra in inst.robot],
+                implied(inst.robot_goal), index=inst.task.index)
     return HMax(task)
 
 
-def _implied(cond):
+def implied(cond):
     """A formula condition as the conjunction of the literals it implies (HMax reads DNFs):
     a weaker condition, so h_max stays a lower bound."""
     return (cond.implied(),) if cond.__class__ is Formula else cond
 
 
-def _weakened(a: GroundAction) -> GroundAction:
+def weakened(a: GroundAction) -> GroundAction:
     if a.pre.__class__ is not Formula and all(e.cond is None for e in a.effects):
         return a
     effects = tuple(e if e.cond is None else CondEffect(*e.cond.implied(), e.add, e.delete) for e in a.effects)
-    return GroundAction(a.name, _implied(a.pre), effects, a.cost)
+    return GroundAction(a.name, implied(a.pre), effects, a.cost)
