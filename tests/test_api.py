@@ -4,6 +4,7 @@ as shown."""
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import re
 import subprocess
@@ -94,8 +95,10 @@ def test_import_proassist_stays_cheap():
 def test_the_documented_examples_print_what_the_page_shows():
     page = (REPO / "docs" / "api.md").read_text()
     pairs = re.findall(r"```python\n(.*?)```\n\nprints\n\n```\n(.*?)```", page, re.S)
-    assert len(pairs) == 2
+    assert len(pairs) == 3  # an MA-COPP instance, a conformant problem, the same from unified-planning
     for code, shown in pairs:
+        if "unified_planning" in code and importlib.util.find_spec("unified_planning") is None:
+            continue  # without the upf extra (the test extra installs it, so CI runs it)
         out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO, timeout=600)
         assert out.returncode == 0, out.stderr
         assert out.stdout == shown
