@@ -73,7 +73,7 @@ def test_bad_task_file_and_protocol_errors(tmp_path):
     bad.write_text("proassist-task 1\nfluents 1\nfluent (p)\nactions x\n")
     with pytest.raises(WorkerError, match="task line 4"):
         Worker(planner_binary(), str(bad))
-    bad.write_text("proassist-task 2\n")
+    bad.write_text("proassist-task 3\n")
     with pytest.raises(WorkerError, match="version"):
         Worker(planner_binary(), str(bad))
     good = tmp_path / "good.txt"

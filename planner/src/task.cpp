@@ -86,9 +86,9 @@ struct Reader {
     }
 };
 
-// "K POS1 NEG1 ... POSK NEGK", the terms of a DNF.
+// "K POS1 NEG1 ... POSK NEGK", the terms of a DNF, the rest of the line.
 std::vector<Term> read_dnf(Reader& r, const Task& t, long k) {
-    if (static_cast<long>(r.fields.size() - r.pos) < 2 * k)
+    if (static_cast<long>(r.fields.size() - r.pos) != 2 * k)
         r.fail("expected " + std::to_string(k) + " terms (" + std::to_string(2 * k) + " masks), got " +
                std::to_string(r.fields.size() - r.pos) + " masks");
     std::vector<Term> out(k);
