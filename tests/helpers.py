@@ -9,7 +9,8 @@ import functools
 import pathlib
 import random
 
-from conftest import BENCH
+import pytest
+from conftest import BENCH, needs_shared
 
 from proassist.belief.initial import InitialBelief
 from proassist.ground.conformant import ground_conformant
@@ -19,8 +20,14 @@ from proassist.pddl.loader import ConformantModel, load_conformant
 
 
 def bench_instances() -> list:
-    """Every bench instance folder, sorted (``domain/instance``)."""
-    return sorted(p.parent for p in BENCH.glob("*/*/domain.pddl"))
+    """Every bench instance folder, sorted (``domain/instance``); none without the benchmark data."""
+    return sorted(p.parent for p in BENCH.glob("*/*/domain.pddl")) if BENCH else []
+
+
+def bench_params(values: list) -> list:
+    """``values`` (drawn from the bench) to parametrize over; without the benchmark data,
+    a single parameter that is skipped and says why, instead of an empty parametrization."""
+    return values if BENCH else [pytest.param(None, marks=needs_shared, id="no-benchmark-data")]
 
 
 def instance_id(folder: pathlib.Path) -> str:
@@ -72,6 +79,20 @@ def cff_reference() -> dict:
             length = int(row["plan_length"]) if row["plan_length"] else None
             out[f"{row['domain']}/{row['instance']}"] = (row["status"], length)
     return out
+
+
+def simulate_ok(task, belief, plan) -> bool:
+    """Is plan applicable from, and does it reach the goal in, every state (Python semantics)?"""
+    by_name = {a.name: a for a in task.actions}
+    for s in belief:
+        for name in plan:
+            a = by_name[name]
+            if not a.applicable(s):
+                return False
+            s = a.apply(s)
+        if not holds(task.goal, s):
+            return False
+    return True
 
 
 def bfs_length(task, b0, max_beliefs=200_000):

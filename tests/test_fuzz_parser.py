@@ -16,7 +16,7 @@ import random
 import re
 import traceback
 
-from conftest import BENCH, REPO
+from conftest import BENCH, REPO, needs_shared
 
 from proassist.belief.initial import InitialBelief
 from proassist.ground.conformant import ground_conformant
@@ -46,8 +46,10 @@ def _macopp_units() -> list:
     for folder in folders:
         files = {"robot": folder / "robot-domain.pddl", "human": folder / "human-domain.pddl"}
         problems = sorted(p for p in folder.glob("*.pddl") if p.name not in ("robot-domain.pddl", "human-domain.pddl"))
-        for role in ("robot", "human"):
-            units.append(("macopp", dict(files, problem=problems[0]), role))
+        units.append(("macopp", dict(files, problem=problems[0]), "robot"))
+        if files["human"].read_text().startswith("; Copied from"):
+            continue  # a paper-style folder (scripts/gen_paper_problems.py): only its robot domain is its own
+        units.append(("macopp", dict(files, problem=problems[0]), "human"))
         units += [("macopp", dict(files, problem=p), "problem") for p in problems]
     return units
 
@@ -139,6 +141,7 @@ def _run(kind: str, paths: dict) -> None:
         validate_conformant(model.domain, model.problem, [], CAP)
 
 
+@needs_shared
 def test_every_malformed_input_ends_in_input_error(tmp_path):
     rng = random.Random(SEED)
     units = _units()

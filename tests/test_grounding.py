@@ -10,11 +10,13 @@ import itertools
 import random
 
 import pytest
-from conftest import BENCH, DRIVERLOG, REPO
+from conftest import BENCH, DRIVERLOG, REPO, needs_shared
 from helpers import belief_atoms, cff_files, grounded, ipc_files, state_atoms
 
 from proassist.belief.initial import InitialBelief
+from proassist.belief.update import update
 from proassist.ground.conformant import ground_conformant
+from proassist.ground.formula import Formula
 from proassist.ground.macopp import FULL, NULL, TOKEN, VARIANT, ground_macopp
 from proassist.ground.nondet import Unknown
 from proassist.ground.task import CondEffect, holds
@@ -162,15 +164,22 @@ def test_delete_before_add():
     assert a.apply(q) == p and a.apply(p | q) == p
 
 
-def test_dnf_blow_up_is_an_input_error():
+def test_dnf_blow_up_becomes_a_formula_but_is_an_input_error_in_an_init():
     preds = " ".join(f"(a{i}) (b{i})" for i in range(13))
     pre = "(and " + " ".join(f"(or (a{i}) (b{i}))" for i in range(13)) + ")"  # 2^13 terms
     init = " ".join(f"(a{i}) (b{i})" for i in range(13))
     dels = " ".join(f"(not (a{i})) (not (b{i}))" for i in range(13))  # no atom static: nothing folds
     dom = f"(define (domain x) (:predicates {preds} (g)) (:action go :precondition {pre} :effect (and (g) {dels})))"
+    t = ground(dom, f"(define (problem y) (:domain x) (:init {init}) (:goal (g)))")
+    (go,) = t.actions
+    assert isinstance(go.pre, Formula)  # tests/test_formulas.py checks what formulas mean
+    a0, b0 = bit(t, "(a0)"), bit(t, "(b0)")
+    every = sum(bit(t, f"(a{i})") for i in range(13))
+    assert go.applicable(every) and go.applicable(every - a0 + b0) and not go.applicable(every - a0)
+    # the initial belief's constraints are still DNFs (B0 is built from them)
     with pytest.raises(PDDLError) as info:
-        ground(dom, f"(define (problem y) (:domain x) (:init {init}) (:goal (g)))")
-    assert "DNF exceeds 4096 terms" in info.value.message and info.value.line == 1
+        ground(dom, f"(define (problem y) (:domain x)\n  (:init (and (oneof {pre} (g))))\n  (:goal (g)))")
+    assert "DNF exceeds 4096 terms" in info.value.message and (info.value.line, info.value.col) == (2, 22)
 
 
 def test_relaxed_reachability_over_approximates_and_contradictions_are_dropped():
@@ -205,6 +214,21 @@ class TestMacopp:
         assert {a.name.split()[0][1:] for a in t.actions} == {"go", "search", "take-wagon"}
         assert inst.by_token["(busy a)"] == [i for i, ra in enumerate(inst.robot)
                                              if ra.name in ("(move hall a)", "(move a a)", "(move b a)", "(pick medkit a)")]
+
+    def test_a_variant_quantifier_named_like_the_base_parameter_is_not_captured(self, write):
+        # the variant is bound to (mark ?b) by position: its ?x becomes ?b, which its
+        # own forall also binds; the when must still compare the forall's box with the marked one
+        write("robot-domain.pddl", "(define (domain r) (:types box) (:predicates (open ?b - box) (marked ?b - box))"
+                                   " (:action mark :parameters (?b - box) :effect (marked ?b))"
+                                   " (:action mark-belief :parameters (?x - box)"
+                                   "   :effect (forall (?b - box) (when (= ?b ?x) (unknown (open ?b))))))")
+        write("human-domain.pddl", "(define (domain h) (:types box) (:predicates (open ?b - box) (marked ?b - box))"
+                                   " (:action finish :parameters (?b - box) :precondition (open ?b) :effect (marked ?b)))")
+        inst = ground_macopp(load_macopp(write("p.pddl", "(define (problem q) (:domain h) (:objects b1 b2 - box)"
+                                                          " (:init) (:goal (marked b1)))")))
+        mark = next(ra for ra in inst.robot if ra.name == "(mark b1)")
+        after = update(inst, frozenset([inst.init_state]), mark, mark.action.apply(inst.init_state))
+        assert after == {0, bit(inst.task, "(open b1)")}  # captured, (open b2) would be unknown too
 
     def test_a_predicate_h_believes_otherwise_is_not_static(self, write):
         write("robot-domain.pddl", "(define (domain r) (:predicates (road) (at) (done)) (:action wait :effect (and)))")
@@ -264,6 +288,7 @@ def compare_walks(task, model: LiftedModel, domain, starts, rng, steps: int, che
     return compared
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", WALK_INSTANCES)
 @pytest.mark.parametrize("dialect", ["cff", "ipc"])
 def test_ground_semantics_match_the_lifted_semantics(inst, dialect):
@@ -287,6 +312,7 @@ def test_hand_domains_match_the_lifted_semantics(dom, prob):
     assert compare_walks(ct.task, lifted, d, [s0] * 5, random.Random(1), steps=10, check_pruned=True) > 0
 
 
+@needs_shared
 @pytest.mark.parametrize("problem", ["pfile1", "pfile4", "pfile9"])
 def test_ipc_driverlog_ground_semantics_match_the_lifted_semantics(problem):
     """The classical IPC-2002 Driverlog (the grounding benchmark's problems)."""
@@ -312,6 +338,7 @@ def test_driverlog_ground_semantics_match_the_lifted_semantics(problem):
     assert compare_walks(robot_task, lifted, m.robot, [inst.init_state], rng, steps=15, check_pruned=True) > 0
 
 
+@needs_shared
 @pytest.mark.parametrize("inst", WALK_INSTANCES)
 def test_goal_and_b0_agree_with_the_lifted_model(inst):
     """The ground goal DNF and the lifted goal formula decide alike on every B0 state."""

@@ -178,7 +178,7 @@ private:
     std::vector<Word> scratch_;
 
     static uint64_t key(int a, int b) { return (uint64_t(uint32_t(a)) << 32) | uint32_t(b); }
-    bool applicable(const Action& a, int state) const { return dnf_holds(a.pre, states_.get(state), inst_.W); }
+    bool applicable(const Action& a, int state) const { return holds(a.pre, states_.get(state), inst_.W); }
     int successor(const Action& a, int state);  // the true state's, interned
     int update(int belief, const RobotAction& ra, int true_next);
     void outcomes(int node, const Word* s, std::vector<Words>& out) const;  // (add, del) pairs, flattened
