@@ -14,16 +14,19 @@ sub-packages are the implementation and may change.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
-import json
 import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, fields
 
+from . import strict_json
 from .pddl.loader import ConformantModel, MacoppModel, conformant_from_texts, load_conformant, load_macopp
 from .pddl.loader import macopp_from_texts as _macopp_from_texts
-from .runs.config import ConformantConfig, EvaluateConfig, SolveConfig, ValidateConfig
+from .planners.base import LIMIT
+from .runs.config import ConformantConfig, EvaluateConfig, JointValidateConfig, SolveConfig, ValidateConfig
 from .runs.conformant import run_conformant
+from .runs.deadline import RunTimeLimit
 from .runs.evaluate import run_evaluate
 from .runs.solve import PlannerLimit, run_solve
 from .runs.validate import run_validate
@@ -66,7 +69,7 @@ class _Result:
 
     def to_json(self) -> str:
         """The record as the CLI's ``--json`` prints it."""
-        return json.dumps(self.record)
+        return strict_json.dumps(self.record)
 
 
 @dataclass(frozen=True)
@@ -111,13 +114,16 @@ class EvaluateResult(_Result):
 
 @dataclass(frozen=True)
 class Validation(_Result):
-    """The independent validator's verdict on a joint plan."""
+    """The independent validator's verdict on a joint plan; ``unassisted_cost`` is H's
+    optimal cost alone as planned anew (inf: she has none), ``objective`` J at ``alpha``."""
 
     valid: bool = False
     problems: list = field(default_factory=list)
     human_cost: float | None = None
     unassisted_cost: float | None = None
     k: int = 0
+    objective: float | None = None
+    alpha: float | None = None
 
 
 @dataclass(frozen=True)
@@ -137,7 +143,25 @@ class ConformantResult(_Result):
 
 
 class LimitReached(RuntimeError):
-    """H's unassisted problem could not be answered within the planner's limits."""
+    """No answer within the limits: H's unassisted problem got none from the planner
+    (``status`` "limit", or "failed" when the planner failed), or the run reached its
+    time limit (``run_time_limit``; for conformant problems, ``time_limit``)."""
+
+    def __init__(self, message: str, status: str = LIMIT):
+        self.status = status
+        super().__init__(message)
+
+
+@contextlib.contextmanager
+def _limited():
+    """The runs' own limit exceptions as LimitReached (RunTimeLimit is a BaseException
+    inside the run so that nothing there swallows it; here the run is over)."""
+    try:
+        yield
+    except PlannerLimit as exc:
+        raise LimitReached(str(exc), exc.status) from None
+    except RunTimeLimit as exc:
+        raise LimitReached(str(exc)) from None
 
 
 def solve(instance: Instance | str | os.PathLike, config: SolveConfig | None = None, *,
@@ -149,28 +173,35 @@ def solve(instance: Instance | str | os.PathLike, config: SolveConfig | None = N
     config = config or SolveConfig()
     if search is not None:
         config = dataclasses.replace(config, search=search)
-    try:
+    with _limited():
         return SolveResult._of(run_solve(_instance(instance), config=config, dump_dir=dump_problems,
                                          progress=progress))
-    except PlannerLimit as exc:
-        raise LimitReached(str(exc)) from None
 
 
 def evaluate(instance: Instance | str | os.PathLike, robot_plan: Sequence[str],
              config: EvaluateConfig | None = None) -> EvaluateResult:
     """Replay R's plan ("(name arg ...)" each): H's belief after every step and her best
     plan from it."""
-    return EvaluateResult._of(run_evaluate(_instance(instance), list(robot_plan), config=config or EvaluateConfig()))
+    with _limited():
+        return EvaluateResult._of(run_evaluate(_instance(instance), list(robot_plan),
+                                               config=config or EvaluateConfig()))
 
 
 def validate_joint_plan(instance: Instance | str | os.PathLike, joint_plan: Mapping | SolveResult,
-             budget: int | None = None, config: ValidateConfig | None = None) -> Validation:
+                        budget: int | None = None, config: JointValidateConfig | None = None,
+                        source: str = "the joint plan") -> Validation:
     """Check a joint plan (a ``SolveResult`` or a mapping with robot_plan and human_plan)
-    against the four validity conditions, with code independent of the search."""
+    against the four validity conditions, with code independent of the search: H's
+    cost alone is planned anew by ``config.planner`` (an optimal one; the mapping's
+    ``unassisted_cost`` is not trusted), k and J are computed. ``budget`` replaces
+    ``config.budget``; ``source`` names the mapping in errors. LimitReached when H's
+    unassisted problem gets no answer."""
     given = dict(joint_plan.record if isinstance(joint_plan, SolveResult) else joint_plan)
-    budget = budget or given.get("budget") or SearchParams.budget
-    config = config or ValidateConfig()
-    return Validation._of(run_validate(_instance(instance), given, budget, max_belief=config.max_belief))
+    config = config or JointValidateConfig()
+    if budget is not None:
+        config = dataclasses.replace(config, budget=budget)
+    with _limited():
+        return Validation._of(run_validate(_instance(instance), given, config, source=source))
 
 
 def plan_conformant(problem: ConformantProblem, config: ConformantConfig | None = None, *,
@@ -178,8 +209,9 @@ def plan_conformant(problem: ConformantProblem, config: ConformantConfig | None 
     """A conformant plan for H's problem on its own (validated independently).
     ``memory_capped``: the process runs under a memory cap (the CLI's --memory-limit),
     so the planner needs no proxy limit on stored beliefs."""
-    return ConformantResult._of(run_conformant(problem, config=config or ConformantConfig(),
-                                               memory_capped=memory_capped))
+    with _limited():
+        return ConformantResult._of(run_conformant(problem, config=config or ConformantConfig(),
+                                                   memory_capped=memory_capped))
 
 
 def validate_conformant_plan(problem: ConformantProblem, plan: Sequence[str], config: ValidateConfig | None = None):

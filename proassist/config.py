@@ -15,6 +15,15 @@ from dataclasses import dataclass, field
 from .pddl.errors import InputError
 
 
+# Without a Spec's own high: whole numbers are read as C ints by the compiled search
+# and the planner; a real number beyond MAX_REAL is a typo, and in the search's
+# arithmetic would overflow to inf and NaN.
+MAX_WHOLE = 2**31 - 1
+MAX_REAL = 1e9
+MAX_SECONDS = 1e6  # every time limit (~11.6 days): the planner's waits cannot be longer
+MAX_GIB = 2.0**20  # a memory limit (1 PiB), beyond any address space in use
+
+
 class OptionError(InputError):
     """An option's value outside what it may take (exit 2)."""
 
@@ -81,6 +90,13 @@ def check(obj) -> None:
             _check_number(where, value, kind, s)
 
 
+def check_value(cls, name: str, value) -> None:
+    """``value`` within what the Spec of ``cls``'s field ``name`` allows (OptionError
+    otherwise): for values given apart from a configuration, such as batch's lists."""
+    f = next(f for f in dataclasses.fields(cls) if f.name == name)
+    _check_number(flag_of(f), value, _kind(f.type), spec_of(f))
+
+
 def _kind(hint) -> type | None:
     text = hint if isinstance(hint, str) else getattr(hint, "__name__", str(hint))
     for name, kind in (("bool", bool), ("int", int), ("float", float)):
@@ -94,12 +110,17 @@ def _check_number(where: str, value, kind: type, s: Spec) -> None:
         raise OptionError(f"{where}: expected a number, got {value!r}")
     if kind is int and not (isinstance(value, int) or float(value).is_integer()):
         raise OptionError(f"{where}: expected a whole number, got {value!r}")
-    if not math.isfinite(value):
+    if isinstance(value, float) and not math.isfinite(value):
         raise OptionError(f"{where}: expected a finite number, got {value!r}")
     if s.low is not None and (value < s.low or (s.low_open and value == s.low)):
-        raise OptionError(f"{where}: must be {'>' if s.low_open else '≥'} {s.low:g}, got {value:g}")
-    if s.high is not None and value > s.high:
-        raise OptionError(f"{where}: must be ≤ {s.high:g}, got {value:g}")
+        raise OptionError(f"{where}: must be {'>' if s.low_open else '≥'} {s.low:g}, got {_shown(value)}")
+    high = s.high if s.high is not None else MAX_WHOLE if kind is int else MAX_REAL
+    if value > high:
+        raise OptionError(f"{where}: must be ≤ {high:g}, got {_shown(value)}")
+
+
+def _shown(value) -> str:
+    return f"{value:g}" if isinstance(value, float) or abs(value) < 1e300 else f"{str(value)[:12]}… ({len(str(value))} digits)"
 
 
 # The cap on listing a belief's states, shared by the planners' side and the

@@ -126,7 +126,7 @@ class TestValidateConformant:
 
     def test_missing_plan_file_exit_2(self, tmp_path):
         r = run("validate-conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", tmp_path / "none.txt")
-        assert r.exit_code == 2 and "cannot read plan" in r.stderr
+        assert r.exit_code == 2 and "none.txt: cannot read file: No such file" in r.stderr
 
 
 def test_a_real_process_exits_2_without_traceback(write):
@@ -156,7 +156,7 @@ def test_memory_error_outside_a_search_exit_3(monkeypatch):
         raise MemoryError
 
     monkeypatch.setattr("proassist.api.run_conformant", exhausted)
-    monkeypatch.setattr("proassist.cli.conformant_cmd.cap_memory", lambda gib: True)  # not pytest's own
+    monkeypatch.setattr("proassist.runs.memory_limit.cap_memory", lambda gib: True)  # not pytest's own
     r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl")
     assert r.exit_code == 3 and "out of memory" in r.stderr and "Traceback" not in r.stderr
 
@@ -172,6 +172,6 @@ def test_stored_beliefs_are_limited_only_without_a_memory_cap(monkeypatch, cap, 
         raise MemoryError  # the end of the run does not matter here
 
     monkeypatch.setattr("proassist.api.run_conformant", record)
-    monkeypatch.setattr("proassist.cli.conformant_cmd.cap_memory", lambda gib: gib is not None and gib > 0)
+    monkeypatch.setattr("proassist.runs.memory_limit.cap_memory", lambda gib: gib is not None and gib > 0)
     run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", *cap)
     assert seen["limits"].max_stored_beliefs == stored

@@ -37,13 +37,42 @@ class Hooked(NativePlanner):
         return text, timeout
 
 
-def test_crash_is_reported_failed_and_the_worker_restarted():
+def test_a_crash_that_repeats_is_reported_failed_and_the_worker_restarted():
     with Hooked(task(), Limits(time_s=5), workers=1) as p:
-        p.hook = "crash"
-        assert p.solve(frozenset({0b1000})).status == FAILED
-        assert p.pool.restarts == 1
+        p.hook = "crash"  # in the query's text, so its retry crashes too
+        res = p.solve(frozenset({0b1000}))
+        assert res.status == FAILED and "on a retry too" in res.message
+        assert p.pool.restarts == 2
         again = p.solve(frozenset({0b1000}))  # not cached: a failure may be transient
         assert again.status == SOLVED and again.cost == 4
+
+
+class CrashOnce(NativePlanner):
+    """Its worker dies on the first query it is sent, as a worker killed from outside would."""
+
+    crashed = False
+
+    def _ask(self, queries):
+        run = self.pool.run
+
+        def first_crashes(qs):
+            if not self.crashed:
+                self.crashed = True
+                qs = [(qs[0][0].replace(" mode=", " debug=crash mode=", 1), qs[0][1])] + qs[1:]
+            return run(qs)
+
+        self.pool.run = first_crashes
+        try:
+            return super()._ask(queries)
+        finally:
+            self.pool.run = run
+
+
+def test_a_query_whose_worker_died_once_is_asked_again_and_answered():
+    with CrashOnce(task(), Limits(time_s=5), workers=1) as p:
+        res = p.solve(frozenset({0b1000}))
+        assert p.crashed and p.pool.restarts == 1
+        assert res.status == SOLVED and res.cost == 4  # (reset 0) for the sensor that is on, and (on 0..2)
 
 
 def test_a_worker_that_does_not_stop_is_killed_and_answered_limit():

@@ -124,9 +124,10 @@ class TestSyntaxErrors:
         f = tmp_path / "bad.pddl"
         f.write_bytes(b"(define (domain d)\xff)")
         e = err(load_domain, str(f))
-        assert where(e) == (str(f), 1, 1) and "not UTF-8" in e.message
-        e = err(load_domain, str(tmp_path / "none.pddl"))
-        assert "cannot read file" in e.message and e.file.endswith("none.pddl")
+        assert where(e) == (str(f), 1, 19) and "not UTF-8" in e.message  # the byte 0xff itself
+        with pytest.raises(InputError) as info:  # no position to give, and none made up
+            load_domain(str(tmp_path / "none.pddl"))
+        assert str(info.value) == f"{tmp_path / 'none.pddl'}: cannot read file: No such file or directory"
 
     def test_nesting_deeper_than_supported_is_an_input_error(self):
         deep = "(and " * 2000 + "(p)" + ")" * 2000

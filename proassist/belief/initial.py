@@ -10,12 +10,15 @@ from __future__ import annotations
 
 from ..config import DEFAULT_MAX_BELIEF
 from ..ground.grounder import GroundInit
-from ..pddl.errors import InputError
+from ..pddl.errors import PDDLError
 from .errors import BeliefTooLarge
 
 
-class InconsistentInit(InputError):
-    pass
+class InconsistentInit(PDDLError):
+    """No state satisfies the init's constraints; located at its section (:init or :human-init)."""
+
+    def __init__(self, message: str, init: GroundInit):
+        super().__init__(message, *init.loc)
 
 
 def _dnf_vars(dnf: tuple) -> int:
@@ -91,7 +94,7 @@ class InitialBelief:
                 m |= _dnf_vars(d)
             if not m & free:  # over fixed fluents only: decide it once, now
                 if not _check(c, init.fixed & m, ~init.fixed & m):
-                    raise InconsistentInit("the initial belief is empty: a constraint can never hold")
+                    raise InconsistentInit("the initial belief is empty: a constraint can never hold", init)
                 continue
             bits = [i for i in init.free if m >> i & 1]
             for a, b in zip(bits, bits[1:]):
@@ -110,7 +113,7 @@ class InitialBelief:
             cons = [(c, m) for c, fm, m in cons_vars if fm & vmask]
             sols = self._enumerate(vars_, cons)
             if not sols:
-                raise InconsistentInit("the initial belief is empty: its constraints contradict each other")
+                raise InconsistentInit("the initial belief is empty: its constraints contradict each other", init)
             self.components.append(sols)
             size *= len(sols)
         self.size = size

@@ -2,22 +2,24 @@
 
 from __future__ import annotations
 
-import json
 import sys
 
 import click
 
 from .. import api
+from ..files import write_text
 from ..pddl import file_kind
 from ..pddl.errors import InputError
-from ..planners import FAILED, LIMIT, SOLVED
+from ..planners import FAILED, LIMIT, SOLVED, UNSOLVABLE
 from ..report.text import conformant_text
 from ..runs.cff_compat import cff_compatible
 from ..runs.config import ConformantConfig
+from ..runs.deadline import cut_short, run_clock
+from ..runs.memory_limit import cap_run
 from . import exits
 from .guard import guarded
-from .memory_limit import cap_memory, default_gib
 from .options import click_options, config_from
+from .output import emit, emit_json
 
 
 @click.command()
@@ -34,21 +36,27 @@ from .options import click_options, config_from
 def conformant(files, domain_opt, problem_opt, as_json, plan_out, cff_output, **opts):
     """Find a conformant plan: DOMAIN PROBLEM, or -o DOMAIN -f PROBLEM.
 
-    Exit codes: 0 plan, 1 unsolvable, 2 bad input, 3 limit reached
-    (with --cff-output, Conformant-FF's: see docs/cff-backend.md).
+    Exit codes: 0 plan, 1 unsolvable, 2 bad input, 3 limit reached (also: a plan
+    printed unchecked, its validation cut short), 6 H's planner failed, 74 an output
+    could not be written (with --cff-output, Conformant-FF's: see docs/cff-backend.md).
     """
     config = config_from(ConformantConfig, opts)
     domain, problem = _files(files, domain_opt, problem_opt)
-    capped = cap_memory(default_gib() if config.memory_limit is None else config.memory_limit)
+    capped = cap_run(config.memory_limit)
     if cff_output:
         sys.exit(cff_compatible(domain, problem, config.planner.mode or "satisficing", config.time_limit))
-    rec = api.plan_conformant(api.load_conformant_problem(domain, problem), config, memory_capped=capped).record
-    if plan_out and rec["status"] == SOLVED:
-        with open(plan_out, "w") as fh:
-            fh.write("".join(a + "\n" for a in rec["plan"]))
-    click.echo(json.dumps(rec) if as_json else conformant_text(rec))
+    with run_clock(config.time_limit):  # reading the files counts too
+        rec = api.plan_conformant(api.load_conformant_problem(domain, problem), config, memory_capped=capped).record
+    emit_json(rec) if as_json else emit(conformant_text(rec))
     status = rec["status"]
-    sys.exit(exits.OK if status == SOLVED else exits.LIMIT if status in (LIMIT, FAILED) else exits.UNSOLVABLE)
+    if status == SOLVED and plan_out:  # after the answer is printed: a file that fails loses no plan
+        write_text(plan_out, "".join(a + "\n" for a in rec["plan"]))
+    if status == FAILED:
+        click.echo(f"error: H's planner failed: {rec['message']}", err=True)
+    sys.exit(EXITS.get(status, exits.LIMIT) if not cut_short(rec) else exits.LIMIT)
+
+
+EXITS = {SOLVED: exits.OK, UNSOLVABLE: exits.UNSOLVABLE, LIMIT: exits.LIMIT, FAILED: exits.PLANNER_FAILED}
 
 
 def _files(files, domain_opt, problem_opt):

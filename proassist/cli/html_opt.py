@@ -7,6 +7,7 @@ import os
 
 import click
 
+from ..files import OutputError
 from ..pddl.errors import InputError
 
 
@@ -31,5 +32,5 @@ def write_page(rec: dict, path: str | None) -> None:
 
     try:
         write_run_page(rec, path)
-    except OSError as exc:
-        raise InputError(f"{path}: cannot write the page (--html): {exc.strerror}") from None
+    except OSError as exc:  # after the answer is printed: an output error, not bad input
+        raise OutputError(path, exc) from None

@@ -10,11 +10,13 @@ import click
 from ..experiments import provenance
 from ..experiments.aggregate import aggregate, provenance_of
 from ..experiments.results import read_lines
+from ..files import make_folder, write_text
 from ..pddl.errors import InputError
 from ..report.html_index import write_index
 from ..report.plots import write_plots
 from ..report.sweep_tables import caption, markdown, write_csv
 from .guard import guarded
+from .output import emit
 
 
 @click.command()
@@ -38,14 +40,13 @@ def report(results, out):
     if not lines:
         raise InputError(f"{results}: no runs in the file")
     cells, prov = aggregate(lines), provenance_of(lines)
-    os.makedirs(out, exist_ok=True)
+    make_folder(out)
     write_csv(cells, os.path.join(out, "results.csv"))
     figures = write_plots(cells, out, caption(prov))
     written = f"{provenance.now()} on {provenance.machine()}"
     command = shlex.join(["proassist", "report", results, "--out", out])
     page = markdown(cells, prov, command, written, figures)
-    with open(os.path.join(out, "report.md"), "w") as fh:
-        fh.write(page)
+    write_text(os.path.join(out, "report.md"), page)
     write_index(cells, prov, results, out, command, written, figures)
-    click.echo(f"{os.path.join(out, 'report.md')}, index.html, results.csv and {len(figures)} figures (PNG, SVG) "
+    emit(f"{os.path.join(out, 'report.md')}, index.html, results.csv and {len(figures)} figures (PNG, SVG) "
                f"from {prov.runs} runs")

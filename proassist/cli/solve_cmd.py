@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import sys
 
 import click
@@ -10,10 +9,14 @@ import click
 from .. import api
 from ..report.text import solve_text
 from ..runs.config import SolveConfig
+from ..runs.deadline import cut_short, run_clock
+from ..runs.memory_limit import cap_run
+from ..runs.records import unfinished
 from . import exits
 from .guard import guarded
 from .html_opt import check_writable, html_option, write_page
 from .options import click_options, config_from
+from .output import emit, emit_json
 from .progress import progress_reporter
 
 
@@ -31,20 +34,29 @@ def solve(problem, robot_domain, human_domain, as_json, dump_problems, html_path
     """Find R's assistive plan and H's resulting plan for an MA-COPP PROBLEM.
 
     Exit codes: 0 found, 4 no assistive plan (the reason is printed),
-    2 bad input, 3 H's unassisted problem hit the planner's limit.
+    2 bad input, 3 a limit: H's unassisted problem hit the planner's limit, or
+    the run hit --run-time-limit or --memory-limit (a plan found but not validated
+    in time is printed with "valid": null), 6 H's planner failed, 74 an output
+    could not be written.
     """
     config = config_from(SolveConfig, opts)
     check_writable(html_path)
+    cap_run(config.memory_limit)
     total = config.search.iterations if not config.exact else None
     with progress_reporter(total, "search") as tick:
         try:
-            instance = api.load_instance(problem, robot_domain, human_domain)
-            rec = api.solve(instance, config, progress=tick, dump_problems=dump_problems).record
+            with run_clock(config.run_time_limit):  # reading the files counts too
+                instance = api.load_instance(problem, robot_domain, human_domain)
+                rec = api.solve(instance, config, progress=tick, dump_problems=dump_problems).record
         except api.LimitReached as exc:
-            click.echo(f"limit: {exc}", err=True)
-            sys.exit(exits.LIMIT)
+            if as_json:  # every key of the record, empty (the guard would print status and reason only)
+                emit_json(unfinished(exc.status, str(exc)))
+            raise
     for w in rec["warnings"]:
         click.echo(f"warning: {w}", err=True)
-    click.echo(json.dumps(rec) if as_json else solve_text(rec))
+    emit_json(rec) if as_json else emit(solve_text(rec))
     write_page(rec, html_path)
+    if cut_short(rec):
+        click.echo(f"limit: the joint plan's validation was {rec['validation']}", err=True)
+        sys.exit(exits.LIMIT)
     sys.exit(exits.OK if rec["status"] == "found" else exits.NO_ASSISTANCE)

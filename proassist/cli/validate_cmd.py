@@ -7,12 +7,13 @@ import sys
 import click
 
 from .. import api
-from ..pddl.errors import InputError
+from ..files import read_text
 from ..runs.config import ValidateConfig
 from ..validate.conformant import read_plan
 from . import exits
 from .guard import guarded
 from .options import click_options, config_from
+from .output import emit
 
 
 @click.command("validate-conformant")
@@ -29,16 +30,12 @@ def validate_conformant(domain, problem, planfile, **opts):
     """
     config = config_from(ValidateConfig, opts)
     problem = api.load_conformant_problem(domain, problem)
-    try:
-        with open(planfile) as fh:
-            plan = read_plan(fh.read())
-    except OSError as exc:
-        raise InputError(f"{planfile}: cannot read plan: {exc.strerror}") from None
+    plan = read_plan(read_text(planfile, "plan"))
     verdict = api.validate_conformant_plan(problem, plan, config)
     if verdict.valid:
         how = verdict.message or f"checked on {verdict.states} states"
-        click.echo(f"valid: {len(plan)} steps, cost {verdict.cost:g}, {how}")
+        emit(f"valid: {len(plan)} steps, cost {verdict.cost:g}, {how}")
         sys.exit(exits.OK)
-    click.echo(f"invalid: {verdict.message}")
+    emit(f"invalid: {verdict.message}")
     sys.exit(exits.UNSOLVABLE)
 

@@ -56,13 +56,14 @@ def settings_of(config: SolveConfig) -> dict:
     return settings
 
 
-def config_of(settings: dict, alpha: float, seed: int, workers: int = 1) -> SolveConfig:
+def config_of(settings: dict, alpha: float, seed: int, workers: int = 1,
+              run_time_limit: float | None = None) -> SolveConfig:
     """The configuration of one run of a batch with these settings (settings_of's inverse)."""
     popts = settings.get("planner_options", {})
     planner = PlannerConfig(settings["planner"], mode=popts.get("mode"), cff=popts.get("binary"), workers=workers)
     return SolveConfig(search=SearchParams(**settings["search"], alpha=alpha, seed=seed), planner=planner,
                        exact=settings["exact"], query_time_limit=settings["query_time_limit"],
-                       max_belief=settings["max_belief"])
+                       max_belief=settings["max_belief"], run_time_limit=run_time_limit)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -71,6 +72,7 @@ class Batch:
     alphas: tuple
     seeds: tuple
     settings: dict
+    limits: dict = dataclasses.field(default_factory=dict)  # each run's memory_limit and memory_share (GiB, runs)
 
     def keys(self) -> list:
         return [(p, float(a), int(s)) for p in self.problems for a in self.alphas for s in self.seeds]
@@ -80,17 +82,21 @@ class Batch:
         another working directory (Dask) finds the same file."""
         problem, alpha, seed = key
         return {"problem": problem, "path": os.path.abspath(problem), "alpha": alpha, "seed": seed,
-                "settings": self.settings}
+                "settings": self.settings, **self.limits}
 
 
 def execute(spec: dict) -> dict:
-    """One run (in the worker process): the solve record, or an error record for
-    bad input, a planner limit or a bug — never an exception."""
+    """One run (in the worker process): the solve record, a timeout record for a run
+    that reached its time limit, or an error record for bad input, a planner limit or
+    a bug — never an exception (but a signal's, which stops the run)."""
+    from ..runs.deadline import RunTimeLimit
     from ..runs.solve import PlannerLimit, run_solve
 
     try:
         return run_solve(spec["path"], config=config_of(spec["settings"], spec["alpha"], spec["seed"],
-                                                        spec.get("workers", 1)))
+                                                        spec.get("workers", 1), spec.get("run_time_limit")))
+    except RunTimeLimit as exc:
+        return failure("timeout", str(exc))
     except PlannerLimit as exc:
         return failure("error", f"limit: {exc}")
     except InputError as exc:

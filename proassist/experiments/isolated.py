@@ -18,6 +18,7 @@ import sys
 import threading
 import time
 
+from .. import signals, strict_json
 from . import provenance
 from .results import failure
 
@@ -27,12 +28,19 @@ POLL_S = 0.25  # how often a waiting caller looks at its stop flag
 # introduced later would show the same in every run, not as noise between runs.
 HASH_SEED = "0"
 PARENT_VAR = "PROASSIST_RUN_PARENT"
+KILL_GRACE_S = 5.0  # past its time limit, for a run to stop itself and write its timeout line
+STOP_WAIT_S = 3.0  # after TERM, for a run to stop its workers, before it is killed
 
 
 def run_isolated(spec: dict, time_limit: float | None = None, stop: threading.Event | None = None) -> dict | None:
     """The result line of ``spec``, a timeout line, or an error line for a crashed
-    child; None when ``stop`` was set before the run finished (the child is killed)."""
+    child; None when ``stop`` was set before the run finished (the child is stopped).
+
+    The child holds ``time_limit`` itself (its run-wide deadline, runs/deadline.py)
+    and ends in a timeout line of its own; one still running KILL_GRACE_S later is
+    killed."""
     t0 = time.monotonic()
+    spec = {**spec, "run_time_limit": time_limit}
     try:
         proc = subprocess.Popen([sys.executable, "-m", "proassist.experiments.isolated"], stdin=subprocess.PIPE,
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -40,7 +48,7 @@ def run_isolated(spec: dict, time_limit: float | None = None, stop: threading.Ev
     except OSError as exc:  # e.g. too many processes: this run fails, the batch goes on
         return as_line(failure("error", f"could not start the run's process: {exc}"), spec, t0)
     pending_input = json.dumps(spec).encode()
-    deadline = None if time_limit is None else t0 + time_limit
+    deadline = None if time_limit is None else t0 + time_limit + KILL_GRACE_S
     try:
         while True:
             wait = POLL_S if deadline is None else max(0.0, min(POLL_S, deadline - time.monotonic()))
@@ -55,15 +63,26 @@ def run_isolated(spec: dict, time_limit: float | None = None, stop: threading.Ev
                 line = failure("timeout", f"exceeded the run time limit of {time_limit:g} s (killed)")
                 return as_line(line, spec, t0)
     finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.communicate()
+        _stop(proc)
     if proc.returncode == 0:
         try:
             return as_line(json.loads(out), spec, t0)
         except ValueError:
             pass
     return as_line(failure("error", _crash_reason(proc.returncode, err)), spec, t0)
+
+
+def _stop(proc: subprocess.Popen) -> None:
+    """TERM first, so that the run stops its planner's workers and removes its
+    temporary folders; KILL if it has not ended STOP_WAIT_S later."""
+    if proc.poll() is not None:
+        return
+    proc.terminate()
+    try:
+        proc.communicate(timeout=STOP_WAIT_S)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
 
 
 def as_line(record: dict, spec: dict, t0: float) -> dict:
@@ -98,20 +117,29 @@ def _exit_with_parent() -> None:
     def watch():
         while os.getppid() == parent:
             time.sleep(0.5)
-        os._exit(1)
+        os.kill(os.getpid(), signal.SIGTERM)  # the main thread cleans up (signals.py) ...
+        time.sleep(STOP_WAIT_S)
+        os._exit(1)  # ... or, stuck, goes anyway
 
     threading.Thread(target=watch, daemon=True).start()
 
 
 def main() -> None:
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the batch's to handle: it kills us
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the batch's to handle: it stops us
     _exit_with_parent()
     spec = json.load(sys.stdin)
     result_channel, sys.stdout = sys.stdout, sys.stderr  # nothing else may write into the result
 
+    from ..runs.memory_limit import cap_run
     from .batch import execute  # the search is imported only where it runs
 
-    json.dump(execute(spec), result_channel)
+    cap_run(spec.get("memory_limit"), spec.get("memory_share", 1))
+    try:
+        with signals.handled():  # TERM (the batch stopping us): the run's workers and folders go first
+            record = execute(spec)
+    except KeyboardInterrupt as exc:
+        sys.exit(signals.exit_code(exc))
+    result_channel.write(strict_json.dumps(record))
     result_channel.flush()
 
 

@@ -13,11 +13,14 @@ off before appending.
 
 from __future__ import annotations
 
-import json
+import math
 import os
 import tempfile
 
+from .. import strict_json
+from ..files import read_regular
 from ..pddl.errors import InputError
+from ..runs.records import unfinished
 
 FAILED = ("error", "timeout")  # statuses of runs that did not finish; --retry-failed reruns them
 
@@ -26,17 +29,53 @@ def run_key(line: dict) -> tuple:
     return (line["problem"], float(line["alpha"]), int(line["seed"]))
 
 
+NUMBERS = ("unassisted_cost", "human_cost", "decrease_pct", "k", "joint_length", "objective", "iterations",
+           "time_s")  # what the report averages: a number or null
+MAPPINGS = ("size", "params", "run")  # an object or null
+TEXTS = ("reason", "domain")  # a string or null
+
+
+def line_problem(line) -> str | None:
+    """What makes ``line`` (parsed JSON) not a result line the batch and the report can
+    use, or None. Lines are read back from a file anyone may have edited, so every
+    field they read is checked here once, rather than failing later in a table."""
+    if not isinstance(line, dict):
+        return "not a JSON object"
+    for name in ("problem", "alpha", "seed", "status"):
+        if name not in line:
+            return f"no {name!r}"
+    if not isinstance(line["problem"], str) or not isinstance(line["status"], str):
+        return "'problem' and 'status' must be strings"
+    if not _number(line["alpha"]) or not 0 <= line["alpha"] <= 1:
+        return f"'alpha' must be a number in [0, 1], not {line['alpha']!r}"
+    if not _number(line["seed"]) or line["seed"] != int(line["seed"]) or line["seed"] < 0:
+        return f"'seed' must be a whole number ≥ 0, not {line['seed']!r}"
+    for name in NUMBERS:
+        if line.get(name) is not None and not _number(line[name]):
+            return f"{name!r} must be a number or null, not {line[name]!r}"
+    for names, kind, what in ((MAPPINGS, dict, "an object"), (TEXTS, str, "a string")):
+        for name in names:
+            if line.get(name) is not None and not isinstance(line[name], kind):
+                return f"{name!r} must be {what} or null"
+    wall = (line.get("run") or {}).get("wall_s")
+    if wall is not None and not _number(wall):
+        return "'run.wall_s' must be a number"
+    if any(v is not None and not _number(v) for v in (line.get("size") or {}).values()):
+        return "the values of 'size' must be numbers"
+    return None
+
+
+def _number(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+
+
 def key_text(key: tuple) -> str:
     return f"{key[0]} α={key[1]:g} seed={key[2]}"
 
 
 def failure(status: str, reason: str) -> dict:
     """A run that did not finish, with every key of the solve record (empty)."""
-    return {
-        "status": status, "reason": reason, "robot_plan": [], "human_plan": [], "unassisted_cost": None,
-        "human_cost": None, "decrease_pct": None, "k": None, "joint_length": None, "objective": None,
-        "iterations": None, "time_s": None, "steps": [], "valid": False,
-    }
+    return unfinished(status, reason)
 
 
 def read_lines(path: str) -> tuple[list, int]:
@@ -44,8 +83,7 @@ def read_lines(path: str) -> tuple[list, int]:
 
     A malformed line before the last one is an error (with its line number): the
     batch never writes one, so something else has edited the file."""
-    with open(path, "rb") as fh:
-        data = fh.read()
+    data = read_regular(path)
     lines, end = [], 0
     for number, raw in enumerate(data.split(b"\n"), 1):
         complete = end + len(raw) < len(data)  # followed by a newline
@@ -53,12 +91,14 @@ def read_lines(path: str) -> tuple[list, int]:
             end += len(raw) + complete
             continue
         try:
-            line = json.loads(raw)
-            run_key(line)
-        except (ValueError, KeyError, TypeError):
+            line = strict_json.loads(raw)
+            why = line_problem(line)
+        except ValueError as exc:
+            why = f"not JSON ({exc})"
+        if why is not None:
             if not complete:
                 break  # a torn last write: not part of the results
-            raise InputError(f"{path}:{number}: not a result line of proassist batch") from None
+            raise InputError(f"{path}:{number}: not a result line of proassist batch: {why}")
         if not complete:
             break  # valid JSON but no newline yet: treat like any torn write, the run is redone
         lines.append(line)
@@ -120,4 +160,4 @@ class ResultsWriter:
 
 
 def _text(line: dict) -> str:
-    return json.dumps(line, ensure_ascii=False) + "\n"
+    return strict_json.dumps(line, ensure_ascii=False) + "\n"

@@ -4,7 +4,7 @@ numbered (sorted, so numbering is reproducible), actions and inits ground.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from ..pddl import ast
 from ..pddl.errors import PDDLError
@@ -25,6 +25,7 @@ class GroundInit:
     fixed: int
     free: tuple
     constraints: tuple
+    loc: ast.Loc = field(default=ast.NOLOC, compare=False, repr=False)  # the :init or :human-init section
 
 
 def _uncertain_atoms(init: ast.Init) -> set:
@@ -126,7 +127,7 @@ class Grounding:
             for group in groups:
                 dnfs = tuple(to_dnf(ground_formula(f, {}, self.ctx), f.loc) for f in group)
                 constraints.append((kind, dnfs))
-        return GroundInit(fixed, tuple(sorted(free)), tuple(constraints))
+        return GroundInit(fixed, tuple(sorted(free)), tuple(constraints), init.loc)
 
 
 def make_schemas(actions: list, variants: dict) -> list:

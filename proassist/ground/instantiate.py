@@ -196,7 +196,11 @@ def cost_value(amount, binding, ctx, action) -> float:
                 f"action '{action.name}' costs ({' '.join((key[0],) + key[1])}), which :init does not define",
                 *amount.loc,
             )
-        return float(ctx.fvalues[key])
+        value = float(ctx.fvalues[key])
+        if not 0 <= value <= ast.MAX_COST:
+            raise PDDLError(f"action '{action.name}' costs ({' '.join((key[0],) + key[1])}) = {value:g}, which :init "
+                            f"sets outside [0, {ast.MAX_COST:g}]", *amount.loc)
+        return value
     return float(amount)
 
 

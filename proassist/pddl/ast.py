@@ -12,6 +12,9 @@ from typing import Union
 
 Loc = tuple  # (file, line, col)
 NOLOC: Loc = ("<generated>", 0, 0)
+# The largest action cost: plan costs stay exact sums far below a double's overflow
+# (a cost of 1e308 made a two-step plan cost inf, which the planners took for a dead end).
+MAX_COST = 1e15
 
 
 def _loc():

@@ -484,6 +484,8 @@ class _FormulaParser:
             value = _number(amount)
             if value < 0:
                 raise error_at(amount, "action costs must not be negative")
+            if value > ast.MAX_COST:
+                raise error_at(amount, f"action costs must be at most {ast.MAX_COST:g}, found '{amount}'")
             return ast.Increase(value)
         amount = _expect_list(amount, "a number or a function term")
         if not amount:

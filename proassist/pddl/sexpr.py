@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import re
 
+from .. import files  # a module reference: files imports pddl.errors, which runs pddl/__init__ first
 from .errors import PDDLError
 
 _TOKEN = re.compile(r"\s+|;[^\n]*|\(|\)|[^\s();]+")
@@ -87,10 +88,7 @@ def parse_sexprs(text: str, file: str = "<string>") -> list:
 
 def parse_file(path: str) -> list:
     try:
-        with open(path, encoding="utf-8", errors="strict") as fh:
-            text = fh.read()
-    except UnicodeDecodeError as exc:
-        raise PDDLError(f"file is not UTF-8 text ({exc.reason})", path, 1, 1) from None
-    except OSError as exc:
-        raise PDDLError(f"cannot read file: {exc.strerror}", path, 0, 0) from None
+        text = files.read_text(path, "PDDL file")
+    except files.NotText as exc:  # a PDDL error, at the first byte that is not UTF-8
+        raise PDDLError(exc.message, path, exc.line, exc.col) from None
     return parse_sexprs(text, path)

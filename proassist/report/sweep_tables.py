@@ -31,6 +31,23 @@ def spread_text(s, digits: int = 2) -> str:
     return number(s.mean, digits) if low == high else f"{number(s.mean, digits)} ({low}–{high})"
 
 
+FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")  # a spreadsheet runs a cell starting so as a formula
+
+
+def csv_cell(value):
+    """A text cell a spreadsheet shows as text: one that would start a formula gets a
+    leading quote (OWASP's advice for CSV injection); numbers are left as they are."""
+    if isinstance(value, str) and value.startswith(FORMULA_STARTS):
+        return "'" + value
+    return value
+
+
+def md_cell(value) -> str:
+    """Text inside one Markdown table cell or heading: line breaks would end the row and
+    a bar would split the cell, so they are written as a space and an escaped bar."""
+    return " ".join(str(value).splitlines()).replace("|", "\\|")
+
+
 def write_csv(cells: list, path: str) -> None:
     header = ["domain", "problem", "alpha", "seeds", *STATUSES, *SIZE_KEYS]
     for key, _ in METRICS:
@@ -44,7 +61,7 @@ def write_csv(cells: list, path: str) -> None:
             for key, _ in METRICS:
                 s = c.metrics[key]
                 row += ["", "", "", ""] if s is None else [s.mean, s.low, s.high, s.std]
-            out.writerow(row)
+            out.writerow([csv_cell(v) for v in row])
 
 
 def markdown(cells: list, prov, report_command: str, written: str, figures: list) -> str:
@@ -57,18 +74,18 @@ def markdown(cells: list, prov, report_command: str, written: str, figures: list
         by_domain.setdefault(c.domain, []).append(c)
     titles = [title for _, title in METRICS]
     for domain, group in by_domain.items():
-        out += ["", f"## {domain}", "",
+        out += ["", f"## {md_cell(domain)}", "",
                 "| problem | α | found/none/timeout/error | " + " | ".join(titles) + " |",
                 "|---|---|---|" + "---|" * len(titles)]
         for c in group:
             counts = "/".join(str(c.counts.get(s, 0)) for s in STATUSES)
             values = [spread_text(c.metrics[key], DIGITS.get(key, 2)) for key, _ in METRICS]
-            out.append(f"| {c.problem} | {c.alpha:g} | {counts} | " + " | ".join(values) + " |")
+            out.append(f"| {md_cell(c.problem)} | {c.alpha:g} | {counts} | " + " | ".join(values) + " |")
     failures = [ln for c in cells for ln in c.failures]
     if failures:
         out += ["", "## Runs that did not finish", "", "| problem | α | seed | status | reason |", "|---|---|---|---|---|"]
-        out += [f"| {ln['problem']} | {float(ln['alpha']):g} | {ln['seed']} | {ln['status']} | "
-                f"{str(ln['reason']).replace('|', '/')} |" for ln in failures]
+        out += [f"| {md_cell(ln['problem'])} | {float(ln['alpha']):g} | {ln['seed']} | {md_cell(ln['status'])} | "
+                f"{md_cell(ln['reason'])} |" for ln in failures]
     if figures:
         out += ["", "## Figures", ""]
         out += [f"![{title}]({stem}.svg)  \n{title} ([PNG]({stem}.png), [SVG]({stem}.svg))\n"
@@ -83,12 +100,12 @@ def _how_obtained(prov, report_command: str, written: str) -> list:
            "a plan. Time is a whole run (parse to validation) in one process; the CSV next to this page "
            "also has the standard deviations and the problem sizes.", ""]
     if prov.commands:
-        out.append("Obtained with " + ", then ".join(f"`{c}`" for c in prov.commands) + ".")
+        out.append("Obtained with " + ", then ".join(f"`{md_cell(c)}`" for c in prov.commands) + ".")
     if prov.first:
         when = prov.first if prov.first == prov.last else f"between {prov.first} and {prov.last}"
         out.append(f"Runs finished {when} on {'; '.join(prov.machines) or 'an unrecorded machine'}"
                    f" (proassist {', '.join(prov.versions) or '?'}).")
-    out.append(f"This page: `{report_command}`, {written}.")
+    out.append(f"This page: `{md_cell(report_command)}`, {written}.")
     for settings in prov.settings:
         out += ["", "Settings shared by the runs: " + settings_text(settings) + "."]
     return out

@@ -3,6 +3,8 @@ record alone, returning the text; the CLI prints it."""
 
 from __future__ import annotations
 
+from ..runs.deadline import cut_short
+
 
 def _num(x) -> str:
     if x is None:
@@ -45,7 +47,8 @@ def solve_text(rec: dict) -> str:
     out += ["", table_text(PAPER_COLUMNS, [paper_row(rec)]), ""]
     line = f"search: {rec['search']}, planner: {rec['planner']}, α = {rec['alpha']:g}, L = {rec['budget']}, seed {rec['seed']}"
     if rec["objective"] is not None:
-        line += f"; objective J = {rec['objective']:g}; joint plan validated"
+        line += f"; objective J = {rec['objective']:g}; " + (
+            "joint plan validated" if rec["valid"] else f"joint plan {rec.get('validation') or 'not validated'}")
     if rec.get("certified"):
         line += " (certified optimal)"
     out.append(line)
@@ -61,7 +64,8 @@ def conformant_text(rec: dict) -> str:
     out = []
     if rec["status"] == "solved":
         n = len(rec["plan"])
-        checked = ("checked by the planner only: " + rec["message"] if not rec.get("valid") else
+        checked = (rec["validation"] if cut_short(rec) else
+                   "checked by the planner only: " + rec["message"] if not rec.get("valid") else
                    "validated, " + rec["validation"] if rec.get("validation") else "validated on every state")
         out.append(f"plan: {n} step{'s' if n != 1 else ''}, cost {rec['cost']:g} ({checked})")
         out += [f"  {i:3d}. {a}" for i, a in enumerate(rec["plan"], 1)]
@@ -84,12 +88,18 @@ def evaluate_text(rec: dict) -> str:
         if st["learned"]:
             out.append("      H now knows " + " ".join(st["learned"]))
     out.append(f"H's plan (cost {rec['human_cost']}): " + " ".join(rec["human_plan"]))
-    out.append("joint plan valid" if rec["valid"] else "joint plan invalid: " + "; ".join(rec["problems"]))
+    if cut_short(rec):
+        out.append(f"joint plan {rec['validation']}")
+    else:
+        out.append("joint plan valid" if rec["valid"] else "joint plan invalid: " + "; ".join(rec["problems"]))
     return "\n".join(out)
 
 
 def validate_text(rec: dict) -> str:
+    cost = _num(rec["human_cost"])
+    figures = (f"k = {rec['k']}, L = {rec['budget']}; H's plan cost {cost}, unassisted {_num(rec['unassisted_cost'])} "
+               f"(planned anew, {rec['unassisted_by']})"
+               + ("" if rec["objective"] is None else f"; J = {rec['objective']:g} at α = {rec['alpha']:g}"))
     if rec["valid"]:
-        return (f"valid: R {len(rec['robot_plan'])} actions (|B| after each: {rec['belief_sizes']}), "
-                f"H's plan cost {rec['human_cost']:g} < unassisted {rec['unassisted_cost']}")
-    return "\n".join(["invalid:"] + [f"  {p}" for p in rec["problems"]])
+        return f"valid: R {len(rec['robot_plan'])} actions (|B| after each: {rec['belief_sizes']}); {figures}"
+    return "\n".join(["invalid:"] + [f"  {p}" for p in rec["problems"]] + [f"  ({figures})"])

@@ -23,6 +23,8 @@ from ..pddl.errors import InputError
 from ..pddl.loader import load_conformant
 from ..planners import SOLVED, UNSOLVABLE, Limits, make_planner
 from ..planners.cff.output import format_goal_simplified, format_plan, format_unsolvable
+from .conformant import PLANNER_GRACE_S
+from .deadline import run_clock
 
 GIVE_UP = 3  # a limit or planner failure: no answer printed (Conformant-FF would still be running)
 
@@ -31,18 +33,22 @@ def cff_compatible(domain_path: str, problem_path: str, mode: str = "satisficing
                    time_limit: float | None = None) -> int:
     """Plan and print in Conformant-FF's format; returns the exit status."""
     t0 = time.perf_counter()
-    try:
-        ct = ground_conformant(load_conformant(domain_path, problem_path))
-        init = InitialBelief(ct.init)  # components only; never listed here
-    except (InputError, RecursionError) as exc:
-        sys.stderr.write(f"{exc if isinstance(exc, InputError) else 'input nested too deeply'}\n")
-        return 1
-    goal = ct.task.goal
-    if not goal or (0, 0) in goal:  # static facts decided it, as Conformant-FF's simplification does
-        sys.stdout.write(format_goal_simplified(bool(goal)))
-        return 1
-    with make_planner("native", ct.task, Limits(time_s=time_limit), mode=mode, workers=1) as planner:
-        result = planner.solve_init(init)
+    with run_clock(time_limit) as clock:  # the whole run's, like conformant's
+        try:
+            ct = ground_conformant(load_conformant(domain_path, problem_path))
+            init = InitialBelief(ct.init)  # components only; never listed here
+        except (InputError, RecursionError) as exc:
+            sys.stderr.write(f"{exc if isinstance(exc, InputError) else 'input nested too deeply'}\n")
+            return 1
+        goal = ct.task.goal
+        if not goal or (0, 0) in goal:  # static facts decided it, as Conformant-FF's simplification does
+            sys.stdout.write(format_goal_simplified(bool(goal)))
+            return 1
+        clock.phase = "the search for a plan"
+        clock.check()
+        clock.arm(PLANNER_GRACE_S)
+        with make_planner("native", ct.task, Limits(time_s=clock.left()), mode=mode, workers=1) as planner:
+            result = planner.solve_init(init)
     stats = [f"{time.perf_counter() - t0:7.2f} seconds total (proassist native planner, {mode})",
              f"{init.size:g} states in the initial belief"]
     if result.status == SOLVED:

@@ -12,9 +12,10 @@ from collections import Counter
 from ..belief.encode import write_conformant
 from ..belief.initial import InitialBelief
 from ..belief.update import replay
+from ..files import make_folder, write_text
 from ..ground.macopp import ground_macopp
 from ..pddl.loader import ConformantModel
-from ..planners import SOLVED, UNSOLVABLE, make_planner
+from ..planners import LIMIT, SOLVED, UNSOLVABLE, make_planner
 from ..search.compiled import CompiledTreeSearch
 from ..search.compiled import wanted as compiled_search
 from ..search.completion import better
@@ -30,10 +31,16 @@ from . import sources
 from .belief_record import belief_shares, step_entries
 from .config import SolveConfig
 from .conformant import InvalidPlanError
+from .deadline import RunClock, RunTimeLimit, run_clock, unchecked
 
 
 class PlannerLimit(RuntimeError):
-    """H's unassisted problem could not be solved within the planner's limits."""
+    """H's unassisted problem could not be solved within the planner's limits, or the
+    planner failed on it (``status``: LIMIT or FAILED)."""
+
+    def __init__(self, message: str, status: str = LIMIT):
+        self.status = status
+        super().__init__(message)
 
 
 def human_model(model) -> ConformantModel:
@@ -49,7 +56,7 @@ class ProblemDumper:
     """--dump-problems: the conformant PDDL emitted for each evaluated belief."""
 
     def __init__(self, folder: str, model, inst):
-        os.makedirs(folder, exist_ok=True)
+        make_folder(folder)
         self.folder, self.model, self.inst, self.count = folder, model, inst, 0
 
     def __call__(self, belief) -> None:
@@ -57,10 +64,8 @@ class ProblemDumper:
         dom, prob = write_conformant(self.model.human, self.model.problem, self.inst.task, belief,
                                      name=f"node-{self.count}")
         if self.count == 1:
-            with open(os.path.join(self.folder, "domain.pddl"), "w") as fh:
-                fh.write(dom)
-        with open(os.path.join(self.folder, f"node-{self.count:05d}.pddl"), "w") as fh:
-            fh.write(prob)
+            write_text(os.path.join(self.folder, "domain.pddl"), dom)
+        write_text(os.path.join(self.folder, f"node-{self.count:05d}.pddl"), prob)
 
 
 class SolveSession:
@@ -68,22 +73,32 @@ class SolveSession:
     planner open: searches can then run (and be re-examined) against it."""
 
     def __init__(self, problem: str, robot_domain: str | None = None, human_domain: str | None = None,
-                 config: SolveConfig = SolveConfig(), dump_dir: str | None = None):
+                 config: SolveConfig = SolveConfig(), dump_dir: str | None = None, clock: RunClock | None = None):
         self.t0 = time.perf_counter()
         self.config = config
+        self.clock = clock or RunClock(None)
         self.planner_name = config.planner.planner
+        self.clock.phase = "parsing"
         self.model, self.problem = sources.macopp(problem, robot_domain, human_domain)
+        self.clock.phase = "grounding"
         self.inst = ground_macopp(self.model)
+        self.clock.phase = "the listing of H's initial belief"
         self.b0 = InitialBelief(self.inst.human_init, config.max_belief).states()
         self.warnings = []
         if self.inst.init_state not in self.b0:
             self.warnings.append("the true initial state is not in H's initial belief (H holds a wrong belief)")
         self.planner = make_planner(self.planner_name, self.inst.task, config.limits, model=human_model(self.model),
                                     **config.planner.options())
-        self.alone = self.planner.solve(self.b0)
+        try:
+            self.clock.phase = "H's unassisted problem"
+            self.alone = self.planner.solve(self.b0)
+        except BaseException:  # a time limit or a signal: the workers must not outlive the run
+            self.planner.close()
+            raise
         if self.alone.status not in (SOLVED, UNSOLVABLE):
             self.planner.close()
-            raise PlannerLimit(f"H's unassisted problem: {self.alone.status} ({self.alone.message})")
+            raise PlannerLimit(f"H's unassisted problem: {self.alone.status} ({self.alone.message})",
+                               self.alone.status)
         self.unassisted = self.alone.cost if self.alone.solved else math.inf
         dumper = ProblemDumper(dump_dir, self.model, self.inst) if dump_dir else None
         self.evaluator = NodeEvaluator(self.inst, self.planner, self.unassisted, on_query=dumper)
@@ -151,6 +166,7 @@ class SolveSession:
         if best is None:
             rec["reason"] = _no_plan_reason(self.inst, self.unassisted, params, exact, search, self.evaluator)
         else:
+            self.clock.phase = "the joint plan's validation"
             _fill_joint_plan(rec, self.model, self.inst, self.b0, best, self.unassisted, params,
                              self.config.max_belief)
         rec["time_s"] = round(time.perf_counter() - self.t0, 6)
@@ -159,8 +175,12 @@ class SolveSession:
 
 def run_solve(problem: str, robot_domain: str | None = None, human_domain: str | None = None,
               config: SolveConfig = SolveConfig(), dump_dir: str | None = None, progress=None) -> dict:
+    """``config.run_time_limit`` covers everything (deadline.py): reached before the
+    answer, RunTimeLimit; during its validation, the plan is recorded unchecked."""
     params, exact = config.search, config.exact
-    with SolveSession(problem, robot_domain, human_domain, config, dump_dir) as s:
+    with run_clock(config.run_time_limit) as clock, \
+            SolveSession(problem, robot_domain, human_domain, config, dump_dir, clock) as s:
+        clock.phase = "R's search"
         if exact:
             search = ExactSearch(s.expander(params), s.evaluator, params, progress=progress)
             best = search.run(s.root())
@@ -171,20 +191,32 @@ def run_solve(problem: str, robot_domain: str | None = None, human_domain: str |
 
 
 def _fill_joint_plan(record, model, inst, b0, best: Node, unassisted, params, max_belief: int) -> None:
+    """The found plan into ``record``, validated independently; when a limit cuts the
+    validation short, with the search's own figures and ``"valid": null``."""
     robot_plan = [inst.robot[i].name for i in best.path()]
     ev = best.evaluation
-    verdict = JointValidator(model, max_belief).validate(robot_plan, list(ev.human_plan), finite_or_none(unassisted),
-                                             params.budget, best.k)
+    record.update({"status": "found", "robot_plan": robot_plan, "human_plan": list(ev.human_plan), "k": best.k,
+                   "joint_length": len(robot_plan) + len(ev.human_plan), "valid": None})
+    _costs(record, ev.human_cost, best.k, unassisted, params)
+    try:
+        verdict = JointValidator(model, max_belief).validate(robot_plan, list(ev.human_plan), unassisted,
+                                                             params.budget, best.k)
+        replayed = replay(inst, b0, robot_plan)
+        steps, shares = step_entries(inst, b0, replayed), belief_shares(inst, b0, replayed)
+    except (RunTimeLimit, MemoryError) as exc:
+        record["validation"] = unchecked(exc)
+        return
     if not verdict.valid:
         raise InvalidPlanError("the search returned an invalid joint plan: " + "; ".join(verdict.problems))
-    replayed = replay(inst, b0, robot_plan)
+    record.update({"steps": steps, "belief_shares": shares, "valid": True})
+    _costs(record, verdict.human_cost, best.k, unassisted, params)
+
+
+def _costs(record, human_cost: float, k: int, unassisted: float, params) -> None:
     record.update({
-        "status": "found", "robot_plan": robot_plan, "human_plan": list(ev.human_plan),
-        "human_cost": verdict.human_cost, "k": best.k, "joint_length": len(robot_plan) + len(ev.human_plan),
-        "objective": params.objective(best.k, verdict.human_cost), "valid": True,
-        "steps": step_entries(inst, b0, replayed), "belief_shares": belief_shares(inst, b0, replayed),
+        "human_cost": human_cost, "objective": params.objective(k, human_cost),
         "decrease_pct": (100.0 if math.isinf(unassisted)
-                         else round(100.0 * (unassisted - verdict.human_cost) / unassisted, 4)),
+                         else round(100.0 * (unassisted - human_cost) / unassisted, 4)),
     })
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..config import check, option
+from ..config import MAX_SECONDS, check, option
 from .selection import RANKINGS
 
 
@@ -34,7 +34,7 @@ class SearchParams:
     alpha: float = option(0.5, "α in J = α·k + (1−α)·C_H (eq. 3).", low=0, high=1)
     seed: int = option(0, "The generator that picks which untried action to expand.", low=0)
     count_observable_only: bool = option(False, "k counts only the steps H observes (the paper's footnote).")
-    time_limit: float | None = option(None, "Seconds for R's search (default: none).", low=0, low_open=True,
+    time_limit: float | None = option(None, "Seconds for R's search (default: none).", low=0, low_open=True, high=MAX_SECONDS,
                                       optional=True)
     complete: bool = option(True, "Complete R's side goal greedily from the nodes that help H, and take the best "
                             "valid completion as a candidate answer (search/completion.py).", negation="--no-complete")

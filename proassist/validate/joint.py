@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from ..config import DEFAULT_MAX_BELIEF
 from ..pddl import ast
 from ..pddl.loader import MacoppModel
-from .conformant import plan_cost, simulate
+from .conformant import Verdict, plan_cost, simulate
 from .lifted import LiftedModel, PlanSyntaxError, enumerate_init
 
 
@@ -95,8 +95,31 @@ class JointValidator:
         raise TypeError(f)
 
     # ---------------------------------------------------------- validation
-    def validate(self, robot_plan: list, human_plan: list, unassisted_cost: float | None,
+    def observed_steps(self, robot_plan: list) -> int:
+        """R's steps H perceives at all (the footnote's k): all but those without a
+        belief variant, with ``:observation none`` and no ``:observe``."""
+        steps = [self.lifted.parse_step(self.m.robot, a)[0] for a in robot_plan]
+        return sum(not (a.name not in self.m.robot.belief_variants and a.observation == ast.NO_OBSERVATION
+                        and a.observe is None) for a in steps)
+
+    def alone(self, human_plan: list):
+        """H's plan without R, checked like condition 2 from B0: the Verdict, its
+        ``cost`` H's cost of it (how ``validate`` checks the plan behind the
+        unassisted cost it is given)."""
+        try:
+            v = simulate(self.lifted, self.m.human, self.initial_belief(), human_plan, self.m.problem.goal)
+        except PlanSyntaxError as exc:
+            return Verdict(False, message=f"not a plan of this instance: {exc}")
+        if v.valid:
+            v.cost = plan_cost(self.m.human, human_plan, v.cost)
+        return v
+
+    def validate(self, robot_plan: list, human_plan: list, unassisted_cost: float,
                  budget: int, k: int | None = None) -> JointVerdict:
+        """``unassisted_cost``: H's optimal cost alone (math.inf when she has no plan);
+        condition 4 is always checked against it."""
+        if unassisted_cost is None:  # it once meant "skip condition 4": never again
+            raise TypeError("the unassisted cost must be a number (inf: H has no plan alone)")
         v = JointVerdict(True)
         lm = self.lifted
         try:
@@ -127,7 +150,7 @@ class JointValidator:
             v.problems.append(f"(3) H's plan does not reach G_H from the true state: {real.message}")
         cost = plan_cost(self.m.human, human_plan, real.cost if real.valid else conformant.cost)
         v.human_cost = cost
-        if unassisted_cost is not None and not cost < unassisted_cost:  # condition 4
+        if not cost < unassisted_cost:  # condition 4
             v.problems.append(f"(4) C_H = {cost:g} is not below the unassisted cost {unassisted_cost:g}")
         length = len(robot_plan) if k is None else k
         if not length < budget:

@@ -105,6 +105,16 @@ class NativePlanner(ConformantPlanner):
         timeout = (self.limits.time_s or NO_LIMIT_S) * 1.1 + GRACE_S
         return text, timeout
 
+    def _ask(self, queries: list) -> list:
+        """The pool's replies; a query whose worker died is asked once more, on the
+        restarted worker: a crash that does not repeat was not the query's to answer
+        for (and the answer is the same either way)."""
+        replies = self.pool.run(queries)
+        again = [i for i, r in enumerate(replies) if isinstance(r, WorkerError)]
+        for i, reply in zip(again, self.pool.run([queries[i] for i in again]) if again else ()):
+            replies[i] = reply if not isinstance(reply, WorkerError) else WorkerError(f"{reply}, on a retry too")
+        return replies
+
     def _answer(self, reply) -> PlanResult:
         if isinstance(reply, WorkerTimeout):
             return PlanResult(LIMIT, message="time limit (worker did not stop; restarted)")
@@ -118,11 +128,11 @@ class NativePlanner(ConformantPlanner):
         return f"states {len(states)}\n" + "".join(hexmask(s) + "\n" for s in states)
 
     def _solve(self, belief: frozenset) -> PlanResult:
-        return self._answer(self.pool.run([self._query(self._states_body(belief))])[0])
+        return self._answer(self._ask([self._query(self._states_body(belief))])[0])
 
     def _solve_batch(self, beliefs: list) -> list:
         """In parallel over the pool."""
-        return [self._answer(r) for r in self.pool.run([self._query(self._states_body(b)) for b in beliefs])]
+        return [self._answer(r) for r in self._ask([self._query(self._states_body(b)) for b in beliefs])]
 
     def solve_init(self, init: InitialBelief) -> PlanResult:
         """Plan from the initial belief given as independent components; never listed here."""
@@ -135,7 +145,7 @@ class NativePlanner(ConformantPlanner):
             comps.append((mask, ch))
         lines = [f"product {len(comps)}", f"base {hexmask(base)}"]
         lines += [f"comp {hexmask(mask)} {len(ch)} " + " ".join(map(hexmask, ch)) for mask, ch in comps]
-        result = self._answer(self.pool.run([self._query("\n".join(lines) + "\n")])[0])
+        result = self._answer(self._ask([self._query("\n".join(lines) + "\n")])[0])
         result.stats.setdefault("belief_size", init.size)
         return result
 

@@ -9,9 +9,12 @@ is restarted (answer: failed).
 
 from __future__ import annotations
 
+import ctypes
 import os
 import selectors
+import signal
 import subprocess
+import sys
 import time
 
 READY_TIMEOUT_S = 30.0
@@ -19,6 +22,28 @@ READY_TIMEOUT_S = 30.0
 
 class WorkerError(Exception):
     """The worker died, or spoke out of protocol."""
+
+
+def _parent_death_signal():
+    """A function for Popen's preexec_fn that has the kernel KILL the child when its
+    parent dies (Linux's PR_SET_PDEATHSIG), so a worker busy on a query does not run
+    on for its whole time limit after its parent was killed with SIGKILL, where no
+    cleanup could stop it. None elsewhere. libc is loaded here, before any fork."""
+    if not sys.platform.startswith("linux"):
+        return None
+    try:
+        prctl = ctypes.CDLL(None, use_errno=True).prctl
+    except (OSError, AttributeError):
+        return None
+    pr_set_pdeathsig = 1
+
+    def set_signal():
+        prctl(pr_set_pdeathsig, signal.SIGKILL)
+
+    return set_signal
+
+
+die_with_parent = _parent_death_signal()
 
 
 class WorkerTimeout(Exception):
@@ -39,7 +64,7 @@ class Worker:
         self._buf = b""
         self.proc = subprocess.Popen(
             [self.binary, self.task_path], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-            stderr=subprocess.DEVNULL, bufsize=0,
+            stderr=subprocess.DEVNULL, bufsize=0, preexec_fn=die_with_parent,
         )
         line = self.read_line(time.monotonic() + READY_TIMEOUT_S)
         if not line.startswith("ready "):

@@ -111,7 +111,7 @@ class ReferencePlanner(ConformantPlanner):
             return self._search(start, deadline)
         except DeadlineReached:
             return PlanResult(LIMIT, stats={"expanded": self.expanded}, message="time limit")
-        except MemoryError:  # the search's structures are gone with its frame (cli/memory_limit.py)
+        except MemoryError:  # the search's structures are gone with its frame (runs/memory_limit.py)
             return PlanResult(LIMIT, stats={"expanded": self.expanded}, message="memory limit")
 
     def _search(self, start: frozenset, deadline) -> PlanResult:

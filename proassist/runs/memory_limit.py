@@ -35,3 +35,12 @@ def cap_memory(gib: float | None) -> bool:
     if soft == resource.RLIM_INFINITY or want < soft:
         resource.setrlimit(resource.RLIMIT_AS, (want, hard))
     return True
+
+
+def cap_run(gib: float | None, share: int = 1) -> bool:
+    """The cap a run's ``--memory-limit`` asks for: None, 3/4 of the physical memory
+    divided among ``share`` runs at once; 0, none. Whether a cap is in force."""
+    if gib is None:
+        default = default_gib()
+        gib = None if default is None else default / share
+    return cap_memory(gib)

@@ -1,0 +1,55 @@
+"""TERM, HUP and INT end a command the way Ctrl-C does: an exception unwinds the run,
+so its ``with`` blocks stop the planner's worker processes (and a batch's runs) and
+remove their temporary folders, and the command exits 128 + the signal's number
+(cli/exits.py). Without a handler TERM and HUP would kill the process on the spot and
+leave its workers running and its folders behind.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import signal
+import threading
+
+HANDLED = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+
+
+class Terminated(KeyboardInterrupt):
+    """A TERM, HUP or INT signal; a KeyboardInterrupt, so whatever cleans up after
+    Ctrl-C cleans up after it too."""
+
+    def __init__(self, signum: int):
+        self.signum = signum
+        super().__init__(signal.Signals(signum).name)
+
+
+@contextlib.contextmanager
+def handled():
+    """For the ``with`` block: the first of these signals raises Terminated; any after
+    it (a second Ctrl-C while workers are being stopped) is noted and ignored, so the
+    cleanup it would interrupt finishes. A signal ignored when the command started
+    (``nohup``, a background job's INT) stays ignored."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    state = {"raised": False}
+
+    def on_signal(signum, frame):
+        if not state["raised"]:
+            state["raised"] = True
+            raise Terminated(signum)
+
+    previous = {}
+    for s in HANDLED:
+        if signal.getsignal(s) is not signal.SIG_IGN:
+            previous[s] = signal.signal(s, on_signal)
+    try:
+        yield
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+
+
+def exit_code(exc: KeyboardInterrupt) -> int:
+    """128 + the signal's number: 130 for INT (and a plain KeyboardInterrupt), 143 for TERM, 129 for HUP."""
+    return 128 + getattr(exc, "signum", signal.SIGINT)

@@ -1,0 +1,251 @@
+"""The reproductions of issue 23 (a fuzz and a sweep of hostile input): each gives a
+documented exit code and a clear message, never exit 70 or a traceback, and
+``--json`` prints strict JSON on every exit."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+from click.testing import CliRunner
+
+from proassist.cli import exits, main
+
+from conftest import BENCH, REPO
+
+BOMB = BENCH / "bt" / "bomb_b5-t1"
+TOY = str(REPO / "tests" / "data" / "toy" / "p.pddl")
+USAR = REPO / "pddl" / "usar"
+
+
+def run(*args):
+    return CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=False)
+
+
+def strict(text: str):
+    """``text`` as JSON, refusing NaN and Infinity as RFC 8259 does."""
+    def refuse(name):
+        raise AssertionError(f"{name} in JSON output")
+
+    return json.loads(text, parse_constant=refuse)
+
+
+# ------------------------------------------------------------------ options (D2, D15)
+@pytest.mark.parametrize("args, says", [
+    (["--time-limit", "1e300"], "--time-limit: must be ≤ 1e+06"),
+    (["--time-limit", "inf"], "--time-limit: expected a finite number"),
+    (["--time-limit", "0"], "--time-limit: must be > 0"),
+    (["--time-limit", "nan"], "--time-limit: expected a finite number"),
+    (["--memory-limit", "1e30"], "--memory-limit: must be ≤ 1.04858e+06"),
+    (["--memory-limit", "nan"], "--memory-limit: expected a finite number"),
+    (["--max-belief", "-1"], "--max-belief: must be ≥ 1"),
+    (["--max-belief", "99999999999999999999999"], "--max-belief: must be ≤ 2.14748e+09"),
+    (["--workers", "100000"], "--workers: must be ≤ 64"),
+])
+def test_conformant_options_out_of_range_exit_2(args, says):
+    r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", *args)
+    assert r.exit_code == exits.BAD_INPUT and says in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize("args, says", [
+    (["--query-time-limit", "1e300"], "--query-time-limit: must be ≤ 1e+06"),
+    (["--budget", "3000000000"], "--budget: must be ≤ 2.14748e+09"),
+    (["--iterations", "1" + "0" * 400], "--iterations: must be ≤ 2.14748e+09, got 100000000000… (401 digits)"),
+    (["--failure-cost", "1e300"], "--failure-cost: must be ≤ 1e+09"),
+    (["--epsilon", "-1"], "--epsilon: must be > 0"),
+    (["--alpha", "nan"], "--alpha: expected a finite number"),
+    (["--run-time-limit", "-1"], "--run-time-limit: must be > 0"),
+])
+def test_solve_options_out_of_range_exit_2(args, says):
+    r = run("solve", TOY, *args)
+    assert r.exit_code == exits.BAD_INPUT and says in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize("alphas", ["nan", "inf", "0.5,-inf", "1e400"])
+def test_batch_alpha_lists_refuse_what_is_not_finite(tmp_path, alphas):
+    """D5: a NaN α passed batch's [0, 1] check, and since NaN never equals itself each
+    rerun appended the run again; the results file is not even made now."""
+    out = tmp_path / "n.jsonl"
+    r = run("batch", TOY, "--alpha", alphas, "-m", "50", "--out", out)
+    assert r.exit_code == exits.BAD_INPUT and "finite" in r.stderr and not out.exists()
+
+
+def test_batch_seed_ranges_are_bounded(tmp_path):
+    r = run("batch", TOY, "--seeds", "0-100000000000", "--out", tmp_path / "r.jsonl")
+    assert r.exit_code == exits.BAD_INPUT and "more than 10000 values" in r.stderr
+
+
+# -------------------------------------------------------------- strict JSON (D4, D8)
+def test_a_cost_that_would_overflow_is_refused_where_it_is_written(write):
+    """D4: a cost of 1e308 made a two-step plan cost inf, printed "cost": Infinity (and
+    the native planner took the overflow for a dead end)."""
+    dom = write("d.pddl", "(define (domain d) (:requirements :action-costs) (:predicates (p) (q))\n"
+                " (:functions (total-cost))\n"
+                " (:action a :effect (and (p) (increase (total-cost) 1e308)))\n"
+                " (:action b :precondition (p) :effect (and (q) (increase (total-cost) 1e308))))")
+    prob = write("p.pddl", "(define (problem x) (:domain d) (:init) (:goal (q)) (:metric minimize (total-cost)))")
+    r = run("conformant", dom, prob, "--json")
+    col = open(dom).read().splitlines()[2].index("1e308") + 1
+    assert r.exit_code == exits.BAD_INPUT
+    assert r.stderr.startswith(f"{dom}:3:{col}: action costs must be at most 1e+15")
+    assert strict(r.stdout) == {"status": "error", "reason": r.stderr.strip()}
+    ok = run("conformant", write("d2.pddl", open(dom).read().replace("1e308", "1e15")), prob, "--json",
+             "--planner", "reference")
+    assert ok.exit_code == exits.OK and strict(ok.stdout)["cost"] == 2e15  # the two actions, exactly
+
+
+def test_solve_json_on_a_limit_is_an_object_with_the_reason():
+    """D8: `solve --json` printed nothing when H's unassisted problem hit the limit."""
+    r = run("solve", USAR / "p09.pddl", "--json", "--query-time-limit", "0.001")
+    assert r.exit_code == exits.LIMIT
+    rec = strict(r.stdout)
+    assert rec["status"] == "limit" and "H's unassisted problem: limit" in rec["reason"]
+    assert rec["robot_plan"] == [] and rec["valid"] is False  # every key of the record, empty
+
+
+def test_out_of_memory_outside_a_search_prints_json_too(monkeypatch):
+    def exhausted(*args, **kwargs):
+        raise MemoryError
+
+    monkeypatch.setattr("proassist.api.run_conformant", exhausted)
+    monkeypatch.setattr("proassist.runs.memory_limit.cap_memory", lambda gib: True)  # not pytest's own
+    r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", "--json")
+    assert r.exit_code == exits.LIMIT
+    assert strict(r.stdout) == {"status": "limit", "reason": r.stderr.strip().removeprefix("limit: ")}
+
+
+def test_bad_input_under_json_is_a_json_object(write):
+    r = run("solve", write("p.pddl", "(define (problem"), "--json",
+            "--robot-domain", USAR / "robot-domain.pddl", "--human-domain", USAR / "human-domain.pddl")
+    assert r.exit_code == exits.BAD_INPUT and strict(r.stdout)["status"] == "error"
+
+
+# ------------------------------------------------------------------ I/O errors (D10)
+def test_plan_out_to_a_full_device_exits_74_and_the_plan_is_printed():
+    r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", "--json", "--plan-out", "/dev/full")
+    assert r.exit_code == exits.IO_ERROR and "/dev/full: cannot write: No space left on device" in r.stderr
+    assert len(strict(r.stdout)["plan"]) == 9  # the plan was not lost with the file
+
+
+def test_outputs_through_a_file_exit_74(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", "--plan-out", blocker / "x.plan")
+    assert r.exit_code == exits.IO_ERROR and "Not a directory" in r.stderr and "(dunk bomb1 toilet1)" in r.stdout
+    r = run("solve", TOY, "-m", "50", "--dump-problems", blocker / "dump")
+    assert r.exit_code == exits.IO_ERROR and "Not a directory" in r.stderr
+    r = run("solve", TOY, "-m", "50", "--dump-problems", "/dev/full")
+    assert r.exit_code == exits.IO_ERROR and "/dev/full: cannot write: it exists and is not a folder" in r.stderr
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into read-only folders")
+def test_outputs_into_a_read_only_folder_exit_74(tmp_path, results_file):
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o555)
+    r = run("report", results_file, "--out", ro / "rep")
+    assert r.exit_code == exits.IO_ERROR and "Permission denied" in r.stderr
+    r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", "--plan-out", ro / "x.plan")
+    assert r.exit_code == exits.IO_ERROR and "(dunk bomb1 toilet1)" in r.stdout
+
+
+def test_stdout_on_a_full_disk_exits_74_without_a_traceback():
+    for args in (["--json"], []):
+        with open("/dev/full", "w") as full:
+            p = subprocess.run([sys.executable, "-m", "proassist", "conformant", str(BOMB / "domain.pddl"),
+                                str(BOMB / "problem.pddl"), *args], stdout=full, stderr=subprocess.PIPE, text=True)
+        assert p.returncode == exits.IO_ERROR
+        assert p.stderr == "error: standard output: cannot write: No space left on device\n"
+
+
+# --------------------------------------------------------- devices and FIFOs (D12)
+def test_a_device_as_the_results_file_is_refused_without_reading_it():
+    r = run("batch", TOY, "--out", "/dev/zero")
+    assert r.exit_code == exits.BAD_INPUT and "/dev/zero: not a regular file" in r.stderr
+
+
+def test_a_fifo_as_a_problem_is_refused_not_waited_on(tmp_path):
+    fifo = tmp_path / "p.pddl"
+    os.mkfifo(fifo)
+    p = subprocess.run([sys.executable, "-m", "proassist", "conformant", str(BOMB / "domain.pddl"), str(fifo)],
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == exits.BAD_INPUT and "not a regular file" in p.stderr
+
+
+# ------------------------------------------------------------ results lines (D11)
+@pytest.fixture(scope="module")
+def results_file(tmp_path_factory):
+    out = tmp_path_factory.mktemp("results") / "r.jsonl"
+    assert run("batch", TOY, "--seeds", "0,1", "-m", "200", "--out", out).exit_code == exits.OK
+    return out
+
+
+@pytest.mark.parametrize("line, why", [
+    ('{"problem": "x"}', "no 'alpha'"),
+    ('{"problem": "x", "alpha": "0.5", "seed": 0, "status": "found"}', "'alpha' must be a number in [0, 1]"),
+    ('{"problem": "x", "alpha": 0.5, "seed": 1.5, "status": "found"}', "'seed' must be a whole number"),
+    ('{"problem": "x", "alpha": NaN, "seed": 0, "status": "found"}', "not JSON (NaN is not JSON)"),
+    ('{"problem": "x", "alpha": 0.5, "seed": 0, "status": "found", "k": "3"}', "'k' must be a number or null"),
+    ('{"problem": "x", "alpha": 0.5, "seed": 0, "status": "found", "size": [1]}', "'size' must be an object"),
+    ('{"problem": 7, "alpha": 0.5, "seed": 0, "status": "found"}', "'problem' and 'status' must be strings"),
+    ('[1, 2]', "not a JSON object"),
+])
+def test_malformed_result_lines_exit_2_with_file_and_line(tmp_path, results_file, line, why):
+    path = tmp_path / "r.jsonl"
+    good = results_file.read_text()
+    path.write_text(good + line + "\n" + good)
+    where = f"{path}:{good.count(chr(10)) + 1}: not a result line of proassist batch: {why}"
+    for r in (run("report", path, "--out", tmp_path / "rep"), run("batch", TOY, "-m", "200", "--out", path)):
+        assert r.exit_code == exits.BAD_INPUT and where in r.stderr, r.stderr
+
+
+# ------------------------------------------------------------- locations (D13)
+def test_an_empty_initial_belief_points_at_its_section(write):
+    dom = write("d.pddl", "(define (domain d) (:predicates (a) (b)) (:action x :effect (a)))")
+    prob = write("p.pddl", "(define (problem q) (:domain d)\n  (:init (unknown (a)) (unknown (b))\n"
+                 "    (oneof (a) (b)) (or (not (a))) (or (not (b))))\n  (:goal (a)))")
+    r = run("conformant", dom, prob)
+    assert r.exit_code == exits.BAD_INPUT
+    assert r.stderr == f"{prob}:2:3: the initial belief is empty: its constraints contradict each other\n"
+
+
+def test_human_init_that_contradicts_itself_points_at_human_init(write):
+    folder = os.path.dirname(TOY)
+    text = open(TOY).read().replace("(oneof (at medkit a) (at medkit b))",
+                                    "(oneof (at medkit a) (at medkit b)) (or (not (at medkit a)))\n"
+                                    "   (or (not (at medkit b)))")
+    r = run("solve", write("p.pddl", text), "--robot-domain", os.path.join(folder, "robot-domain.pddl"),
+            "--human-domain", os.path.join(folder, "human-domain.pddl"))
+    line = text[:text.index("(:human-init")].count("\n") + 1
+    assert r.exit_code == exits.BAD_INPUT and f"p.pddl:{line}:3: the initial belief is empty" in r.stderr
+
+
+def test_unreadable_files_get_no_made_up_position(tmp_path):
+    r = run("conformant", BOMB / "domain.pddl", tmp_path / "none.pddl")
+    assert r.exit_code == exits.BAD_INPUT
+    assert r.stderr == f"error: {tmp_path / 'none.pddl'}: cannot read file: No such file or directory\n"
+    r = run("conformant", BOMB / "domain.pddl", tmp_path)
+    assert r.exit_code == exits.BAD_INPUT and ":0:0:" not in r.stderr
+
+
+# ----------------------------------------------------- names in the report (D14)
+def test_report_quotes_formulas_in_csv_and_keeps_markdown_rows_whole(tmp_path, monkeypatch):
+    for name in ("robot-domain.pddl", "human-domain.pddl"):
+        (tmp_path / name).write_text((REPO / "tests" / "data" / "toy" / name).read_text())
+    hostile = '=HYPERLINK("evil","y")\nsecond | line.pddl'  # given relative: the run's key as is
+    (tmp_path / hostile).write_text(open(TOY).read())
+    monkeypatch.chdir(tmp_path)
+    assert run("batch", hostile, "-m", "200", "--out", "r.jsonl").exit_code == exits.OK
+    r = run("report", "r.jsonl", "--out", "rep")
+    assert r.exit_code == exits.OK, r.stderr
+    with open(tmp_path / "rep" / "results.csv", newline="") as fh:
+        row = list(csv.DictReader(fh))[0]
+    assert row["problem"] == "'" + hostile  # a spreadsheet shows it as text
+    page = (tmp_path / "rep" / "report.md").read_text()
+    rows = [ln for ln in page.splitlines() if ln.startswith("| ") and "HYPERLINK" in ln]
+    assert len(rows) == 1 and "second \\| line.pddl" in rows[0]
+    assert rows[0].count(" | ") == page.splitlines()[page.splitlines().index(rows[0]) - 2].count(" | ")
