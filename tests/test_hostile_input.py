@@ -40,6 +40,8 @@ def strict(text: str):
     (["--time-limit", "inf"], "--time-limit: expected a finite number"),
     (["--time-limit", "0"], "--time-limit: must be > 0"),
     (["--time-limit", "nan"], "--time-limit: expected a finite number"),
+    (["--time-limit", "-1"], "--time-limit: must be > 0"),
+    (["--memory-limit", "inf"], "--memory-limit: expected a finite number"),
     (["--memory-limit", "1e30"], "--memory-limit: must be ≤ 1.04858e+06"),
     (["--memory-limit", "nan"], "--memory-limit: expected a finite number"),
     (["--max-belief", "-1"], "--max-belief: must be ≥ 1"),
@@ -57,7 +59,13 @@ def test_conformant_options_out_of_range_exit_2(args, says):
     (["--iterations", "1" + "0" * 400], "--iterations: must be ≤ 2.14748e+09, got 100000000000… (401 digits)"),
     (["--failure-cost", "1e300"], "--failure-cost: must be ≤ 1e+09"),
     (["--epsilon", "-1"], "--epsilon: must be > 0"),
+    (["--query-time-limit", "inf"], "--query-time-limit: expected a finite number"),
     (["--alpha", "nan"], "--alpha: expected a finite number"),
+    (["--alpha", "inf"], "--alpha: expected a finite number"),
+    (["--alpha", "2"], "--alpha: must be ≤ 1"),
+    (["--alpha", "-1"], "--alpha: must be ≥ 0"),
+    (["--workers", "100000"], "--workers: must be ≤ 64"),
+    (["--memory-limit", "nan"], "--memory-limit: expected a finite number"),
     (["--run-time-limit", "-1"], "--run-time-limit: must be > 0"),
 ])
 def test_solve_options_out_of_range_exit_2(args, says):
@@ -249,3 +257,36 @@ def test_report_quotes_formulas_in_csv_and_keeps_markdown_rows_whole(tmp_path, m
     rows = [ln for ln in page.splitlines() if ln.startswith("| ") and "HYPERLINK" in ln]
     assert len(rows) == 1 and "second \\| line.pddl" in rows[0]
     assert rows[0].count(" | ") == page.splitlines()[page.splitlines().index(rows[0]) - 2].count(" | ")
+
+
+# -------------------------------------------- validate trusts nothing given (D16)
+ALONE = ["(go hall a)", "(search medkit a)", "(go a b)", "(search medkit b)"]  # H's optimum alone: 4
+
+
+@pytest.mark.parametrize("claimed", [{}, {"unassisted_cost": 100}, {"unassisted_cost": 4.5, "k": 0}])
+def test_validate_plans_h_alone_anew_instead_of_reading_it(tmp_path, claimed):
+    """D16: with no unassisted_cost in the JSON, condition 4 was skipped, and any value
+    given was trusted. Here R does nothing and H follows her own optimal plan: her cost
+    (4) is not below her cost alone (4, hand-computed: both rooms must be searched)."""
+    path = tmp_path / "joint.json"
+    path.write_text(json.dumps({"robot_plan": [], "human_plan": ALONE, **claimed}))
+    r = run("validate", TOY, path, "--json")
+    assert r.exit_code == exits.UNSOLVABLE, r.stderr
+    rec = strict(r.stdout)
+    assert rec["valid"] is False and rec["unassisted_cost"] == 4 and rec["human_cost"] == 4
+    assert any(p.startswith("(4) C_H = 4 is not below the unassisted cost 4") for p in rec["problems"])
+    if "unassisted_cost" in claimed:
+        assert f"the JSON's unassisted_cost {claimed['unassisted_cost']} is not H's optimal cost alone" in r.stderr
+
+
+def test_validate_computes_j_at_the_alpha_asked_for(tmp_path):
+    path = tmp_path / "joint.json"
+    path.write_text(json.dumps({"robot_plan": ["(move hall b)", "(pick medkit b)", "(move b hall)", "(show)"],
+                                "human_plan": ["(take-wagon medkit)"], "objective": 0, "alpha": 0.5}))
+    r = run("validate", TOY, path, "--json", "--alpha", "0.25")
+    assert r.exit_code == exits.OK, r.stderr
+    rec = strict(r.stdout)
+    assert (rec["k"], rec["human_cost"], rec["unassisted_cost"]) == (4, 1, 4)
+    assert rec["objective"] == 0.25 * 4 + 0.75 * 1  # the JSON's objective (0) is not carried over
+    bad = run("validate", TOY, path, "--alpha", "nan")
+    assert bad.exit_code == exits.BAD_INPUT and "--alpha: expected a finite number" in bad.stderr
