@@ -149,3 +149,21 @@ def test_batch_caps_each_run(tmp_path):
 def test_the_limits_are_options_of_solve_and_batch(command):
     r = run(command, "--help")
     assert "--run-time-limit" in r.stdout and "--memory-limit" in r.stdout
+
+
+def test_validate_time_limit_covers_grounding(tmp_path):
+    """Found by scripts/fuzz_cli.py: validate's --time-limit bounded only H's planner,
+    so 30,000 more rooms kept it grounding for as long as anyone waited."""
+    folder = REPO / "tests" / "data" / "toy"
+    for name in ("robot-domain.pddl", "human-domain.pddl"):
+        (tmp_path / name).write_text((folder / name).read_text())
+    rooms = " ".join(f"z{i}" for i in range(30000))
+    (tmp_path / "p.pddl").write_text((folder / "p.pddl").read_text().replace("(:objects a b - room)",
+                                                                           f"(:objects a b {rooms} - room)"))
+    joint = tmp_path / "j.json"
+    joint.write_text(json.dumps({"robot_plan": [], "human_plan": []}))
+    p, wall = proassist("validate", tmp_path / "p.pddl", joint, "--time-limit", "2", "--json")
+    assert p.returncode == exits.LIMIT, p.stderr
+    assert json.loads(p.stdout) == {"status": "limit",
+                                    "reason": "the run time limit of 2 s was reached during grounding"}
+    assert wall < 2 + 15

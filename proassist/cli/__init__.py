@@ -6,6 +6,7 @@ import click
 
 from .. import __version__
 from .batch_cmd import batch
+from .guard import JsonUsageErrors
 from .conformant_cmd import conformant
 from .joint_cmds import evaluate, validate
 from .report_cmd import report
@@ -13,7 +14,7 @@ from .solve_cmd import solve
 from .validate_cmd import validate_conformant
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(cls=JsonUsageErrors, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, prog_name="proassist")
 def main():
     """Planning for proactive assistance (MA-COPP) and conformant planning.

@@ -21,6 +21,30 @@ from . import exits
 from .output import Answer, emit_json
 
 
+class JsonUsageErrors(click.Group):
+    """A group whose usage errors (an option's value that is not a number, a folder
+    given for a file, an unknown option) print a JSON object too when the command
+    line asks for ``--json``: click reports them before the command, and its guard,
+    runs. Otherwise click's own handling, exit 2."""
+
+    def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True, **extra):
+        if not standalone_mode:
+            return super().main(args, prog_name, complete_var, standalone_mode, **extra)
+        argv = list(sys.argv[1:] if args is None else args)
+        Answer.printed = False
+        try:
+            code = super().main(argv, prog_name, complete_var, standalone_mode=False, **extra)
+        except click.ClickException as exc:
+            exc.show()
+            if "--json" in argv and not Answer.printed:
+                _json_or_nothing({"status": "error", "reason": exc.format_message()})
+            sys.exit(exc.exit_code)
+        except click.Abort:
+            click.echo("Aborted!", err=True)
+            sys.exit(1)
+        sys.exit(code if isinstance(code, int) else exits.OK)
+
+
 def guarded(fn):
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
@@ -64,11 +88,15 @@ PREFIXES = {"error": "error: ", "failed": "error: ", "limit": "limit: ", "interr
 def _end(code: int, status: str, message: str, as_json: bool, prefix: bool = True):
     click.echo((PREFIXES[status] if prefix else "") + message, err=True)
     if as_json and not Answer.printed:
-        try:
-            emit_json({"status": status, "reason": message})
-        except OutputError:
-            pass  # stdout itself is gone: the message above is all there is
+        _json_or_nothing({"status": status, "reason": message})
     sys.exit(code)
+
+
+def _json_or_nothing(record: dict) -> None:
+    try:
+        emit_json(record)
+    except OutputError:
+        pass  # stdout itself is gone: the message on stderr is all there is
 
 
 def _located(exc) -> bool:

@@ -55,8 +55,9 @@ def validate(problem, joint_plan, robot_domain, human_domain, planner_name, as_j
         raise InputError(f"{joint_plan}: not JSON ({exc})") from None
     if not isinstance(given, dict):
         raise InputError(f"{joint_plan}: not a joint plan JSON object")
-    rec = api.validate_joint_plan(api.load_instance(problem, robot_domain, human_domain), given, config=config,
-                                  source=joint_plan).record
+    with run_clock(config.time_limit):  # reading the files counts too
+        rec = api.validate_joint_plan(api.load_instance(problem, robot_domain, human_domain), given, config=config,
+                                      source=joint_plan).record
     for note in rec["notes"]:
         click.echo(f"note: {note}", err=True)
     emit_json(rec) if as_json else emit(validate_text(rec))

@@ -81,8 +81,9 @@ class JointValidateConfig(_Checked):
     """``proassist validate``: a joint plan checked without trusting its record."""
 
     planner: PlannerConfig = field(default_factory=lambda: PlannerConfig(JOINT_CHECK_PLANNER))
-    time_limit: float = option(JOINT_CHECK_TIME_S, "Seconds for planning H's unassisted problem anew (its optimal "
-                               "cost is condition 4's bound).", low=0, low_open=True, high=MAX_SECONDS)
+    time_limit: float = option(JOINT_CHECK_TIME_S, "Seconds for the whole check: reading, grounding, planning H's "
+                               "unassisted problem anew (its optimal cost is condition 4's bound) and the "
+                               "validation; a check that reaches it gives no verdict, exit 3.", low=0, low_open=True, high=MAX_SECONDS)
     max_belief: int = _max_belief()
     memory_limit: float | None = _memory_limit()
     budget: int | None = option(None, "L (default: the JSON's 'budget', else 15).", short="-L", low=1,

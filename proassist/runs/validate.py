@@ -28,6 +28,7 @@ from ..validate.lifted import PlanSyntaxError
 from . import sources
 from .belief_record import belief_shares, step_entries
 from .config import JointValidateConfig
+from .deadline import run_clock
 from .solve import PlannerLimit, human_model
 
 CARRIED = ("seed", "planner", "search", "unassisted_plan")  # shown as given
@@ -37,20 +38,26 @@ def run_validate(problem, given: dict, config: JointValidateConfig = JointValida
                  human_domain=None, source: str = "the joint plan") -> dict:
     """``given``: the joint plan's JSON (robot_plan and human_plan at least), read
     from ``source`` (named in its errors)."""
-    model, problem = sources.macopp(problem, robot_domain, human_domain)
-    robot, human = _plans(given, source)
-    budget = config.budget or _given(given, "budget", SearchParams.budget, source)
-    alpha = config.alpha if config.alpha is not None else _given(given, "alpha", SearchParams.alpha, source)
-    validator = JointValidator(model, config.max_belief)
-    inst = ground_macopp(model)
-    b0 = InitialBelief(inst.human_init, config.max_belief).states()
-    unassisted = unassisted_optimum(model, inst, b0, validator, config)
-    k = _k(validator, robot, given.get("k"), config.count_observable_only)
-    v = validator.validate(robot, human, unassisted, budget, k)
-    try:
-        replayed = replay(inst, b0, robot)
-    except ReplayError as exc:  # the verdict says why; the page shows the steps before it
-        replayed = replay(inst, b0, robot[:exc.step - 1])
+    with run_clock(config.time_limit) as clock:  # the CLI's, if it started one before reading the files
+        model, problem = sources.macopp(problem, robot_domain, human_domain)
+        robot, human = _plans(given, source)
+        budget = config.budget or _given(given, "budget", SearchParams.budget, source)
+        alpha = config.alpha if config.alpha is not None else _given(given, "alpha", SearchParams.alpha, source)
+        validator = JointValidator(model, config.max_belief)
+        clock.phase = "grounding"
+        inst = ground_macopp(model)
+        clock.phase = "the listing of H's initial belief"
+        b0 = InitialBelief(inst.human_init, config.max_belief).states()
+        clock.phase = "H's unassisted problem"
+        unassisted = unassisted_optimum(model, inst, b0, validator, config)
+        clock.phase = "the joint plan's validation"
+        k = _k(validator, robot, given.get("k"), config.count_observable_only)
+        v = validator.validate(robot, human, unassisted, budget, k)
+        clock.phase = "the replay of R's part"
+        try:
+            replayed = replay(inst, b0, robot)
+        except ReplayError as exc:  # the verdict says why; the page shows the steps before it
+            replayed = replay(inst, b0, robot[:exc.step - 1])
     rec = {key: given[key] for key in CARRIED if key in given}
     cost = v.human_cost
     rec.update({
