@@ -5,6 +5,7 @@ parser that normalises (flattens a nested when, say) cannot hide a violation."""
 from __future__ import annotations
 
 from helpers import state_atoms
+
 from proassist.belief.encode import WORLD_PREFIX
 from proassist.belief.initial import InitialBelief
 from proassist.ground.conformant import ground_conformant

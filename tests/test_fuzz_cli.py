@@ -9,7 +9,7 @@ import random
 
 import pytest
 
-from conftest import REPO
+from conftest import REPO, needs_shared
 
 spec = importlib.util.spec_from_file_location("fuzz_cli", REPO / "scripts" / "fuzz_cli.py")
 fuzz_cli = importlib.util.module_from_spec(spec)
@@ -23,6 +23,7 @@ def short_run():
     return fuzz_cli.fuzz(seed=0, runs=RUNS, minutes=2.0, limit_s=2.0, memory_gib=1.0, hang_s=30.0)
 
 
+@needs_shared
 def test_a_short_fuzz_run_finds_nothing(short_run):
     assert short_run["failures"] == 0, short_run["failed"][:5]
     assert short_run["runs"] >= 150  # the minutes' bound may cut a loaded machine's run short, not to nothing

@@ -15,9 +15,9 @@ from click.testing import CliRunner
 
 from proassist.cli import exits, main
 
-from conftest import BENCH, REPO
+from conftest import BENCH, REPO, needs_shared
 
-BOMB = BENCH / "bt" / "bomb_b5-t1"
+BOMB = BENCH / "bt" / "bomb_b5-t1" if BENCH else None  # read by the tests that need the data only
 TOY = str(REPO / "tests" / "data" / "toy" / "p.pddl")
 USAR = REPO / "pddl" / "usar"
 
@@ -48,6 +48,7 @@ def strict(text: str):
     (["--max-belief", "99999999999999999999999"], "--max-belief: must be ≤ 2.14748e+09"),
     (["--workers", "100000"], "--workers: must be ≤ 64"),
 ])
+@needs_shared
 def test_conformant_options_out_of_range_exit_2(args, says):
     r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", *args)
     assert r.exit_code == exits.BAD_INPUT and says in r.stderr, r.stderr
@@ -99,7 +100,7 @@ def test_a_cost_that_would_overflow_is_refused_where_it_is_written(write):
     r = run("conformant", dom, prob, "--json")
     col = open(dom).read().splitlines()[2].index("1e308") + 1
     assert r.exit_code == exits.BAD_INPUT
-    assert r.stderr.startswith(f"{dom}:3:{col}: action costs must be at most 1e+15")
+    assert r.stderr.startswith(f"{dom}:3:{col}: action costs must be at most 1e290")
     assert strict(r.stdout) == {"status": "error", "reason": r.stderr.strip()}
     ok = run("conformant", write("d2.pddl", open(dom).read().replace("1e308", "1e15")), prob, "--json",
              "--planner", "reference")
@@ -115,6 +116,7 @@ def test_solve_json_on_a_limit_is_an_object_with_the_reason():
     assert rec["robot_plan"] == [] and rec["valid"] is False  # every key of the record, empty
 
 
+@needs_shared
 def test_out_of_memory_outside_a_search_prints_json_too(monkeypatch):
     def exhausted(*args, **kwargs):
         raise MemoryError
@@ -133,12 +135,14 @@ def test_bad_input_under_json_is_a_json_object(write):
 
 
 # ------------------------------------------------------------------ I/O errors (D10)
+@needs_shared
 def test_plan_out_to_a_full_device_exits_74_and_the_plan_is_printed():
     r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", "--json", "--plan-out", "/dev/full")
     assert r.exit_code == exits.IO_ERROR and "/dev/full: cannot write: No space left on device" in r.stderr
     assert len(strict(r.stdout)["plan"]) == 9  # the plan was not lost with the file
 
 
+@needs_shared
 def test_outputs_through_a_file_exit_74(tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("")
@@ -150,6 +154,7 @@ def test_outputs_through_a_file_exit_74(tmp_path):
     assert r.exit_code == exits.IO_ERROR and "/dev/full: cannot write: it exists and is not a folder" in r.stderr
 
 
+@needs_shared
 @pytest.mark.skipif(os.geteuid() == 0, reason="root writes into read-only folders")
 def test_outputs_into_a_read_only_folder_exit_74(tmp_path, results_file):
     ro = tmp_path / "ro"
@@ -161,6 +166,7 @@ def test_outputs_into_a_read_only_folder_exit_74(tmp_path, results_file):
     assert r.exit_code == exits.IO_ERROR and "(dunk bomb1 toilet1)" in r.stdout
 
 
+@needs_shared
 def test_stdout_on_a_full_disk_exits_74_without_a_traceback():
     for args in (["--json"], []):
         with open("/dev/full", "w") as full:
@@ -176,6 +182,7 @@ def test_a_device_as_the_results_file_is_refused_without_reading_it():
     assert r.exit_code == exits.BAD_INPUT and "/dev/zero: not a regular file" in r.stderr
 
 
+@needs_shared
 def test_a_fifo_as_a_problem_is_refused_not_waited_on(tmp_path):
     fifo = tmp_path / "p.pddl"
     os.mkfifo(fifo)
@@ -232,6 +239,7 @@ def test_human_init_that_contradicts_itself_points_at_human_init(write):
     assert r.exit_code == exits.BAD_INPUT and f"p.pddl:{line}:3: the initial belief is empty" in r.stderr
 
 
+@needs_shared
 def test_unreadable_files_get_no_made_up_position(tmp_path):
     r = run("conformant", BOMB / "domain.pddl", tmp_path / "none.pddl")
     assert r.exit_code == exits.BAD_INPUT

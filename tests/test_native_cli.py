@@ -6,9 +6,11 @@ from __future__ import annotations
 import json
 
 from click.testing import CliRunner
+from conftest import BENCH, needs_shared
 
-from conftest import BENCH
 from proassist.cli import main
+
+pytestmark = needs_shared  # every test runs an instance of the bench
 
 
 def run(*args):

@@ -15,9 +15,9 @@ from click.testing import CliRunner
 from proassist.cli import exits, main
 from proassist.experiments.results import read_lines
 
-from conftest import BENCH, REPO
+from conftest import BENCH, REPO, needs_shared
 
-BOMB = BENCH / "bt" / "bomb_b5-t1"
+BOMB = BENCH / "bt" / "bomb_b5-t1" if BENCH else None  # read by the tests that need the data only
 TOY = str(REPO / "tests" / "data" / "toy" / "p.pddl")
 LONG_SOLVE = str(REPO / "pddl" / "usar" / "p05.pddl")  # with 10^6 iterations: minutes
 
@@ -44,6 +44,7 @@ def many_objects(tmp_path, n: int = 2000) -> str:
     return str(path)
 
 
+@needs_shared
 def test_conformant_time_limit_covers_grounding(tmp_path):
     """D7: --time-limit 5 took 78 s on a problem with a few thousand extra objects."""
     p, wall = proassist("conformant", BOMB / "domain.pddl", many_objects(tmp_path), "--time-limit", "3", "--json")
@@ -58,6 +59,7 @@ def _slow(*args, **kwargs):
         time.sleep(0.01)
 
 
+@needs_shared
 def test_a_conformant_plan_whose_check_is_cut_short_is_printed_unchecked(monkeypatch):
     """D17: after the search, the check ran on past 300 s and 4.3 GB, and the user got nothing."""
     monkeypatch.setattr("proassist.runs.conformant.validate_conformant", _slow)
@@ -72,6 +74,7 @@ def test_a_conformant_plan_whose_check_is_cut_short_is_printed_unchecked(monkeyp
     assert text.exit_code == exits.LIMIT and "the plan is unchecked" in text.stdout and "(flush toilet1)" in text.stdout
 
 
+@needs_shared
 def test_a_conformant_check_that_runs_out_of_memory_leaves_the_plan_unchecked(monkeypatch):
     def exhausted(*args, **kwargs):
         raise MemoryError

@@ -14,11 +14,13 @@ import pytest
 
 from proassist.cli import exits
 
-from conftest import BENCH
+from conftest import BENCH, needs_shared
+
+pytestmark = needs_shared
 
 # The native planner searches this one until its time limit (60 s here; 10 s gave
 # "limit" with 183,267 expansions on the test machine, 2026-12-18).
-LONG = BENCH / "blocksworld" / "ipc08-blocks-4"
+LONG = BENCH / "blocksworld" / "ipc08-blocks-4" if BENCH else None
 
 
 def group_members(pgid: int) -> list:

@@ -13,9 +13,9 @@ import pytest
 
 pytest.importorskip("unified_planning", reason="unified-planning is not installed: pip install '.[upf]'")
 
-import proassist  # noqa: E402
-
 from conftest import REPO  # noqa: E402
+
+import proassist  # noqa: E402
 
 PAGE = REPO / "docs" / "upf.md"
 

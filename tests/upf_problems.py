@@ -11,8 +11,19 @@ from unified_planning.model import ContingentProblem, Problem
 from unified_planning.model.fluent import get_all_fluent_exp
 from unified_planning.model.metrics import MinimizeActionCosts, MinimizeSequentialPlanLength
 from unified_planning.shortcuts import (
-    BoolType, Equals, Exists, Fluent, Forall, Iff, Implies, InstantaneousAction, Not, Object, SequentialSimulator,
-    UserType, Variable,
+    BoolType,
+    Equals,
+    Exists,
+    Fluent,
+    Forall,
+    Iff,
+    Implies,
+    InstantaneousAction,
+    Not,
+    Object,
+    SequentialSimulator,
+    UserType,
+    Variable,
 )
 
 

@@ -1,5 +1,7 @@
 #include "plan_check.hpp"
 
+#include "case_split.hpp"
+
 #include <algorithm>
 #include <map>
 
@@ -20,22 +22,21 @@ void BeliefInput::compose(const std::vector<int>& choice, Word* out, int W) cons
     }
 }
 
-namespace {
-
-// First failing check of the plan from s: step index, or plan.size() for the goal; -1 if none.
 long first_failure(const Task& task, const std::vector<int>& plan, const Word* s0, std::vector<Word>& a,
-                   std::vector<Word>& b, size_t last_step = static_cast<size_t>(-1)) {
+                   std::vector<Word>& b, size_t last_step) {
     int W = task.W;
     std::copy(s0, s0 + W, a.begin());
     for (size_t t = 0; t < plan.size(); ++t) {
         const Action& act = task.actions[plan[t]];
-        if (!dnf_holds(act.pre, a.data(), W)) return static_cast<long>(t);
+        if (!holds(act.pre, a.data(), W)) return static_cast<long>(t);
         if (t >= last_step) return -1;
         apply_action(act, a.data(), b.data(), W);
         a.swap(b);
     }
-    return dnf_holds(task.goal, a.data(), W) ? -1 : static_cast<long>(plan.size());
+    return holds(task.goal, a.data(), W) ? -1 : static_cast<long>(plan.size());
 }
+
+namespace {
 
 int distance(const Word* a, const Word* b, int W) {
     int d = 0;
@@ -43,10 +44,19 @@ int distance(const Word* a, const Word* b, int W) {
     return d;
 }
 
-// The first literal of a conjunction (the DNF's first term) false in s, or -1.
-int false_literal(const std::vector<Term>& dnf, const Word* s, int W) {
-    if (dnf.empty()) return -1;
-    const Term& t = dnf[0];
+// The first literal of a conjunction (the DNF's first term, a formula's and-root) false in s, or -1.
+int false_literal(const Condition& c, const Word* s, int W) {
+    if (c.formula) {
+        const Formula::Node& root = c.formula->nodes[c.formula->root()];
+        if (!root.conj) return -1;
+        for (int f : root.pos)
+            if (!test_bit(s, f)) return f;
+        for (int f : root.neg)
+            if (test_bit(s, f)) return f;
+        return -1;
+    }
+    if (c.dnf.empty()) return -1;
+    const Term& t = c.dnf[0];
     for (int i = 0; i < W; ++i) {
         Word bad = (t.pos[i] & ~s[i]) | (t.neg[i] & s[i]);
         if (bad) return i * 64 + __builtin_ctzll(bad);
@@ -75,8 +85,8 @@ CheckResult check_listed(const Task& task, const Word* states, size_t n, const s
         long f = first_failure(task, plan, s, a, b);
         if (f < 0) continue;
         // a holds the state where the check at step f failed
-        const std::vector<Term>& dnf = f < static_cast<long>(plan.size()) ? task.actions[plan[f]].pre : task.goal;
-        long reason = f * (task.nfluents + 1L) + false_literal(dnf, a.data(), W) + 1;
+        const Condition& c = f < static_cast<long>(plan.size()) ? task.actions[plan[f]].pre : task.goal;
+        long reason = f * (task.nfluents + 1L) + false_literal(c, a.data(), W) + 1;
         int d = distance(s, states, W);
         auto it = best.find(reason);
         if (it == best.end()) {
@@ -94,24 +104,8 @@ CheckResult check_listed(const Task& task, const Word* states, size_t n, const s
     return r;
 }
 
-std::vector<Word> listed_product(const BeliefInput& belief, int W) {
-    std::vector<Word> out;
-    std::vector<int> choice(belief.comps.size(), 0);
-    std::vector<Word> s(W);
-    while (true) {
-        belief.compose(choice, s.data(), W);
-        out.insert(out.end(), s.begin(), s.end());
-        size_t c = 0;
-        for (; c < choice.size(); ++c) {
-            if (++choice[c] < belief.comps[c].count(W)) break;
-            choice[c] = 0;
-        }
-        if (c == choice.size()) return out;
-    }
-}
-
 CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, const std::vector<int>& plan,
-                               size_t max_cex, const Deadline& deadline) {
+                               size_t max_cex, const Deadline& deadline, long double enumerate) {
     int W = task.W, n = task.nfluents;
     // rel[p]: initial fluents p's current value depends on
     std::vector<std::vector<Word>> rel(n, std::vector<Word>(W, 0));
@@ -138,17 +132,37 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
         }
         group_last[it->second] = std::max(group_last[it->second], step);
     };
-    // A conjunction is checked literal by literal; a disjunction as a whole.
-    auto add_checks = [&](const std::vector<Term>& dnf, size_t step) {
-        std::vector<Word> all(W, 0);
-        for (const Term& t : dnf)
-            for (int i = 0; i < W; ++i) all[i] |= t.pos[i] | t.neg[i];
-        if (dnf.size() != 1) return add_check(all, step);
-        for (int f : bits_of(all)) {
+    auto add_literal_checks = [&](const std::vector<int>& fluents, size_t step) {
+        for (int f : fluents) {
             std::vector<Word> one(W, 0);
             one[f >> 6] |= Word(1) << (f & 63);
             add_check(one, step);
         }
+    };
+    // A conjunction is checked literal by literal, and a formula's and-root part by part;
+    // a disjunction as a whole.
+    auto add_checks = [&](const Condition& c, size_t step) {
+        std::vector<Word> all(W, 0);
+        if (c.formula) {
+            const Formula& f = *c.formula;
+            const Formula::Node& root = f.nodes[f.root()];
+            if (!root.conj) {
+                f.add_reads(f.root(), all);
+                return add_check(all, step);
+            }
+            add_literal_checks(root.pos, step);
+            add_literal_checks(root.neg, step);
+            for (int k : root.kids) {
+                std::vector<Word> part(W, 0);
+                f.add_reads(k, part);
+                add_check(part, step);
+            }
+            return;
+        }
+        for (const Term& t : c.dnf)
+            for (int i = 0; i < W; ++i) all[i] |= t.pos[i] | t.neg[i];
+        if (c.dnf.size() != 1) return add_check(all, step);
+        add_literal_checks(bits_of(all), step);
     };
     for (size_t t = 0; t < plan.size(); ++t) {
         const Action& act = task.actions[plan[t]];
@@ -157,7 +171,7 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
         std::map<int, std::vector<Word>> updated;
         std::map<int, int> uncond;  // fluent -> 2 added unconditionally, 1 deleted unconditionally
         for (const Effect& e : act.effects) {
-            bool unconditional = true;
+            bool unconditional = !e.cond;
             std::vector<Word> cdep(W, 0), touched(W);
             for (int i = 0; i < W; ++i) {
                 unconditional = unconditional && !e.cpos[i] && !e.cneg[i];
@@ -165,6 +179,7 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
             }
             std::vector<Word> cm(W);
             for (int i = 0; i < W; ++i) cm[i] = e.cpos[i] | e.cneg[i];
+            if (e.cond) e.cond->add_reads(e.cond->root(), cm);
             for (int f : bits_of(cm))
                 for (int i = 0; i < W; ++i) cdep[i] |= rel[f][i];
             for (int p : bits_of(touched)) {
@@ -193,16 +208,20 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
 
     CheckResult r;
     std::vector<Word> a(W), b(W), s(W);
-    for (size_t gi = 0; gi < groups.size(); ++gi) {
-        long double combos = 1;
-        for (int c : groups[gi]) combos *= belief.comps[c].count(W);
-        if (combos > CHECK_BUDGET) {
-            r.decided = false;
-            return r;
-        }
-    }
     for (size_t gi = 0; gi < groups.size() && r.counterexamples.size() < max_cex; ++gi) {
         const std::vector<int>& cs = groups[gi];
+        long double combos = 1;
+        for (int c : cs) combos *= belief.comps[c].count(W);
+        if (combos > enumerate) {
+            // a group this large stands for many checks: it may give several counterexamples
+            size_t want = max_cex - r.counterexamples.size();
+            if (split_check(task, belief, plan, cs, group_last[gi], deadline, want, r.counterexamples) ==
+                SplitVerdict::Undecided) {
+                r.decided = false;
+                return r;
+            }
+            continue;
+        }
         std::vector<int> choice(belief.comps.size(), 0);
         long k = 0;
         while (true) {
@@ -229,14 +248,11 @@ CheckResult check_by_relevance(const Task& task, const BeliefInput& belief, cons
 }  // namespace
 
 CheckResult check_plan(const Task& task, const BeliefInput& belief, const std::vector<int>& plan,
-                       size_t max_cex, const Deadline& deadline) {
+                       size_t max_cex, const Deadline& deadline, long double enumerate) {
     int W = task.W;
     if (!belief.product) return check_listed(task, belief.states.data(), belief.states.size() / W, plan, max_cex, deadline);
-    // relevance first: it finds one counterexample per failing group of checks, diverse ones
-    CheckResult r = check_by_relevance(task, belief, plan, max_cex, deadline);
-    if (r.decided || belief.size(W) > LIST_LIMIT || deadline.passed()) return r;
-    std::vector<Word> all = listed_product(belief, W);
-    return check_listed(task, all.data(), all.size() / W, plan, max_cex, deadline);
+    // one counterexample per failing group of checks, diverse ones
+    return check_by_relevance(task, belief, plan, max_cex, deadline, enumerate);
 }
 
 }  // namespace pa

@@ -22,6 +22,7 @@ from . import exits
 from .guard import guarded
 from .options import click_options, config_from
 from .progress import progress_reporter
+from .warn import echo_warnings
 
 SHOWN_FAILURES = 10
 MAX_VALUES = 10_000  # of a list of α or seeds: a range like 0-10^12 is a typo, not a batch
@@ -109,6 +110,7 @@ def batch(suite, alphas, seeds, out, jobs, retry_failed, executor, scheduler, ht
             outcome = plan.run(runner, config.run_time_limit, _command_line(click.get_current_context()), tick, pages)
     finally:
         runner.close()
+    echo_warnings(outcome.warnings)
     _summary(outcome, out, plan.results.lines)
     sys.exit(exits.RUNS_FAILED if outcome.failed else exits.OK)
 

@@ -10,7 +10,7 @@ from .. import api
 from ..files import write_text
 from ..pddl import file_kind
 from ..pddl.errors import InputError
-from ..planners import FAILED, LIMIT, SOLVED, UNSOLVABLE
+from ..planners import EXCEEDS_PLANNER, FAILED, LIMIT, SOLVED, UNSOLVABLE
 from ..report.text import conformant_text
 from ..runs.cff_compat import cff_compatible
 from ..runs.config import ConformantConfig
@@ -20,6 +20,7 @@ from . import exits
 from .guard import guarded
 from .options import click_options, config_from
 from .output import emit, emit_json
+from .warn import echo_warnings
 
 
 @click.command()
@@ -37,16 +38,20 @@ def conformant(files, domain_opt, problem_opt, as_json, plan_out, cff_output, **
     """Find a conformant plan: DOMAIN PROBLEM, or -o DOMAIN -f PROBLEM.
 
     Exit codes: 0 plan, 1 unsolvable, 2 bad input, 3 limit reached (also: a plan
-    printed unchecked, its validation cut short), 6 H's planner failed, 74 an output
-    could not be written (with --cff-output, Conformant-FF's: see docs/cff-backend.md).
+    printed unchecked, its validation cut short), 6 past the planner's fixed limits
+    (Conformant-FF's ff.h), 7 H's planner failed, 74 an output could not be written
+    (with --cff-output, Conformant-FF's: see docs/cff-backend.md).
     """
     config = config_from(ConformantConfig, opts)
     domain, problem = _files(files, domain_opt, problem_opt)
     capped = cap_run(config.memory_limit)
     if cff_output:
-        sys.exit(cff_compatible(domain, problem, config.planner.mode or "satisficing", config.time_limit))
+        sys.exit(cff_compatible(domain, problem, config.planner.mode or "satisficing", config.time_limit,
+                                config.strict))
     with run_clock(config.time_limit):  # reading the files counts too
-        rec = api.plan_conformant(api.load_conformant_problem(domain, problem), config, memory_capped=capped).record
+        rec = api.plan_conformant(api.load_conformant_problem(domain, problem, config.strict), config,
+                                  memory_capped=capped).record
+    echo_warnings(rec["warnings"])
     emit_json(rec) if as_json else emit(conformant_text(rec))
     status = rec["status"]
     if status == SOLVED and plan_out:  # after the answer is printed: a file that fails loses no plan
@@ -56,7 +61,8 @@ def conformant(files, domain_opt, problem_opt, as_json, plan_out, cff_output, **
     sys.exit(EXITS.get(status, exits.LIMIT) if not cut_short(rec) else exits.LIMIT)
 
 
-EXITS = {SOLVED: exits.OK, UNSOLVABLE: exits.UNSOLVABLE, LIMIT: exits.LIMIT, FAILED: exits.PLANNER_FAILED}
+EXITS = {SOLVED: exits.OK, UNSOLVABLE: exits.UNSOLVABLE, LIMIT: exits.LIMIT, FAILED: exits.PLANNER_FAILED,
+         EXCEEDS_PLANNER: exits.EXCEEDS_PLANNER}
 
 
 def _files(files, domain_opt, problem_opt):

@@ -20,6 +20,7 @@ from .guard import guarded
 from .html_opt import check_writable, html_option, write_page
 from .options import click_options, config_from
 from .output import emit, emit_json
+from .warn import echo_warnings
 
 OPTIMAL_PLANNERS = ("reference", "native")
 
@@ -43,7 +44,7 @@ def validate(problem, joint_plan, robot_domain, human_domain, planner_name, as_j
     defaults): H's cost alone, condition 4's bound, is planned anew by an optimal
     planner whose plan the validator checks (what is trusted: that no cheaper one
     exists); k and J are computed. Exit codes: 0 valid, 1 invalid, 2 bad input,
-    3 H's unassisted problem hit the time or memory limit, 6 the planner failed.
+    3 H's unassisted problem hit the time or memory limit, 7 the planner failed.
     """
     planner = PlannerConfig(planner_name, mode="optimal" if planner_name == "native" else None)
     config = config_from(JointValidateConfig, opts, planner=planner)
@@ -56,8 +57,9 @@ def validate(problem, joint_plan, robot_domain, human_domain, planner_name, as_j
     if not isinstance(given, dict):
         raise InputError(f"{joint_plan}: not a joint plan JSON object")
     with run_clock(config.time_limit):  # reading the files counts too
-        rec = api.validate_joint_plan(api.load_instance(problem, robot_domain, human_domain), given, config=config,
-                                      source=joint_plan).record
+        instance = api.load_instance(problem, robot_domain, human_domain, config.strict)
+        echo_warnings(instance.warnings)
+        rec = api.validate_joint_plan(instance, given, config=config, source=joint_plan).record
     for note in rec["notes"]:
         click.echo(f"note: {note}", err=True)
     emit_json(rec) if as_json else emit(validate_text(rec))
@@ -80,14 +82,16 @@ def evaluate(problem, plan_file, robot_domain, human_domain, as_json, html_path,
 
     Exit codes: 0 the joint plan is valid, 1 it is not, 2 bad input, 3 a limit
     (H's unassisted problem, --run-time-limit, --memory-limit; a validation cut
-    short leaves "valid": null), 6 H's planner failed.
+    short leaves "valid": null), 7 H's planner failed.
     """
     config = config_from(EvaluateConfig, opts)
     check_writable(html_path)
     cap_run(config.memory_limit)
     plan = read_plan(read_text(plan_file, "robot plan"))
     with run_clock(config.run_time_limit):  # reading the files counts too
-        out = api.evaluate(api.load_instance(problem, robot_domain, human_domain), plan, config).record
+        out = api.evaluate(api.load_instance(problem, robot_domain, human_domain, config.strict), plan,
+                           config).record
+    echo_warnings(out["warnings"])
     emit_json(out) if as_json else emit(evaluate_text(out))
     write_page(out, html_path)
     sys.exit(exits.LIMIT if cut_short(out) else exits.OK if out["valid"] else exits.UNSOLVABLE)

@@ -34,6 +34,14 @@ def emit_json(record: dict) -> None:
     emit(strict_json.dumps(record))
 
 
+def emit_json_if_possible(record: dict) -> None:
+    """``record`` as JSON, unless stdout itself is gone (the message on stderr is then all there is)."""
+    try:
+        emit_json(record)
+    except OutputError:
+        pass
+
+
 def _silence_stdout() -> None:
     """Point stdout at /dev/null so that the interpreter's flush at exit, which would
     fail the same way, adds no second error."""

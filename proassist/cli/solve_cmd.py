@@ -18,6 +18,7 @@ from .html_opt import check_writable, html_option, write_page
 from .options import click_options, config_from
 from .output import emit, emit_json
 from .progress import progress_reporter
+from .warn import echo_warnings
 
 
 @click.command()
@@ -36,8 +37,8 @@ def solve(problem, robot_domain, human_domain, as_json, dump_problems, html_path
     Exit codes: 0 found, 4 no assistive plan (the reason is printed),
     2 bad input, 3 a limit: H's unassisted problem hit the planner's limit, or
     the run hit --run-time-limit or --memory-limit (a plan found but not validated
-    in time is printed with "valid": null), 6 H's planner failed, 74 an output
-    could not be written.
+    in time is printed with "valid": null), 6 it is past the planner's fixed limits
+    (Conformant-FF's ff.h), 7 H's planner failed, 74 an output could not be written.
     """
     config = config_from(SolveConfig, opts)
     check_writable(html_path)
@@ -46,14 +47,13 @@ def solve(problem, robot_domain, human_domain, as_json, dump_problems, html_path
     with progress_reporter(total, "search") as tick:
         try:
             with run_clock(config.run_time_limit):  # reading the files counts too
-                instance = api.load_instance(problem, robot_domain, human_domain)
+                instance = api.load_instance(problem, robot_domain, human_domain, config.strict)
                 rec = api.solve(instance, config, progress=tick, dump_problems=dump_problems).record
         except api.LimitReached as exc:
             if as_json:  # every key of the record, empty (the guard would print status and reason only)
                 emit_json(unfinished(exc.status, str(exc)))
             raise
-    for w in rec["warnings"]:
-        click.echo(f"warning: {w}", err=True)
+    echo_warnings(rec["warnings"])
     emit_json(rec) if as_json else emit(solve_text(rec))
     write_page(rec, html_path)
     if cut_short(rec):

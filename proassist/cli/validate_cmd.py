@@ -14,6 +14,7 @@ from . import exits
 from .guard import guarded
 from .options import click_options, config_from
 from .output import emit
+from .warn import echo_warnings
 
 
 @click.command("validate-conformant")
@@ -29,7 +30,8 @@ def validate_conformant(domain, problem, planfile, **opts):
     ';' comments allowed. Exit codes: 0 valid, 1 invalid, 2 bad input.
     """
     config = config_from(ValidateConfig, opts)
-    problem = api.load_conformant_problem(domain, problem)
+    problem = api.load_conformant_problem(domain, problem, config.strict)
+    echo_warnings(problem.warnings)
     plan = read_plan(read_text(planfile, "plan"))
     verdict = api.validate_conformant_plan(problem, plan, config)
     if verdict.valid:

@@ -12,9 +12,6 @@ from typing import Union
 
 Loc = tuple  # (file, line, col)
 NOLOC: Loc = ("<generated>", 0, 0)
-# The largest action cost: plan costs stay exact sums far below a double's overflow
-# (a cost of 1e308 made a two-step plan cost inf, which the planners took for a dead end).
-MAX_COST = 1e15
 
 
 def _loc():
@@ -187,6 +184,7 @@ class Domain:
     file: str = "<string>"
     loc: Loc = _loc()
     vocab: object = field(default=None, compare=False, repr=False)  # its Vocabulary
+    diagnostics: object = field(default=None, compare=False, repr=False)  # the warnings of its load
 
     def action(self, name: str) -> Action | None:
         for a in self.actions:
@@ -221,7 +219,7 @@ class Init:
 @dataclass
 class Problem:
     name: str
-    domain_name: str
+    domain_name: str | None  # None: the file has no (:domain NAME)
     objects: dict  # name -> type
     init: Init
     goal: Formula
@@ -231,3 +229,4 @@ class Problem:
     file: str = "<string>"
     loc: Loc = _loc()
     vocab: object = field(default=None, compare=False, repr=False)  # domain(s) + objects
+    diagnostics: object = field(default=None, compare=False, repr=False)  # the warnings of its load

@@ -11,6 +11,8 @@ conformant inits in both the Conformant-FF and the IPC dialect.
 from __future__ import annotations
 
 from . import ast
+from .costs import cost_error
+from .diagnostics import Diagnostics
 from .errors import PDDLError
 from .sexpr import SList, Sym, error_at, parse_file, parse_sexprs
 from .vocabulary import ROOT_TYPE, Vocabulary
@@ -104,15 +106,18 @@ class _TypedListParser:
         i = 0
         while i < len(items):
             tok = items[i]
-            if isinstance(tok, Sym) and tok == "-":
+            if isinstance(tok, Sym) and tok[0] == "-":
                 if not pending:
                     raise error_at(tok, f"expected {what} before '-'")
-                if i + 1 >= len(items):
+                if len(tok) > 1:  # '-pos': the type written without a space (published domains do)
+                    type_node, i = Sym(tok[1:], tok.file, tok.line, tok.col + 1), i + 1
+                elif i + 1 < len(items):
+                    type_node, i = items[i + 1], i + 2
+                else:
                     raise error_at(tok, "expected a type after '-'")
-                types = self.type_ref(items[i + 1])
+                types = self.type_ref(type_node)
                 out.extend((p, types) for p in pending)
                 pending = []
-                i += 2
                 continue
             sym = _expect_sym(tok, what)
             if variables and not sym.startswith("?"):
@@ -139,15 +144,15 @@ class _TypedListParser:
 
 
 # ===================================================================== domain
-def parse_domain(text: str, file: str = "<string>") -> ast.Domain:
-    return _domain_from(parse_sexprs(text, file), file)
+def parse_domain(text: str, file: str = "<string>", diagnostics: Diagnostics | None = None) -> ast.Domain:
+    return _domain_from(parse_sexprs(text, file), file, diagnostics or Diagnostics())
 
 
-def load_domain(path: str) -> ast.Domain:
-    return _domain_from(parse_file(path), path)
+def load_domain(path: str, diagnostics: Diagnostics | None = None) -> ast.Domain:
+    return _domain_from(parse_file(path), path, diagnostics or Diagnostics())
 
 
-def _domain_from(exprs: list, file: str) -> ast.Domain:
+def _domain_from(exprs: list, file: str, diag: Diagnostics) -> ast.Domain:
     name, sections, top = _parse_define(exprs, file, "domain")
     secs = _sections(
         sections, {"requirements", "types", "constants", "predicates", "functions", "action"}, "domain"
@@ -178,7 +183,7 @@ def _domain_from(exprs: list, file: str) -> ast.Domain:
         _declare_functions(secs["functions"], vocab)
     actions: list = []
     for sec in secs.get("action", []):
-        actions.append(_action(sec, vocab))
+        actions.append(_action(sec, vocab, diag))
     seen = {}
     for a in actions:
         if a.name in seen:
@@ -219,6 +224,7 @@ def _domain_from(exprs: list, file: str) -> ast.Domain:
         file=file,
         loc=_loc(top),
         vocab=vocab,
+        diagnostics=diag,
     )
 
 
@@ -264,10 +270,11 @@ def _declare_functions(sec: SList, vocab: Vocabulary) -> None:
     i = 0
     while i < len(items):
         decl = items[i]
-        if isinstance(decl, Sym) and decl == "-":  # '- number' after a declaration
-            if i + 1 >= len(items) or items[i + 1] != "number":
+        if isinstance(decl, Sym) and decl[0] == "-":  # '- number' (or '-number') after a declaration
+            given = decl[1:] or (items[i + 1] if i + 1 < len(items) else None)
+            if given != "number":
                 raise error_at(decl, "expected 'number' after '-' in :functions")
-            i += 2
+            i += 1 if len(decl) > 1 else 2
             continue
         decl = _expect_list(decl, "a function declaration '(NAME ?x ...)'")
         if not decl:
@@ -290,7 +297,7 @@ def _params(items: list, vocab: Vocabulary) -> tuple:
 _ACTION_KEYS = (":parameters", ":precondition", ":effect", ":observation", ":observe")
 
 
-def _action(sec: SList, vocab: Vocabulary) -> ast.Action:
+def _action(sec: SList, vocab: Vocabulary, diag: Diagnostics) -> ast.Action:
     if len(sec) < 2:
         raise error_at(sec, "expected an action name after ':action'")
     name = _expect_name(sec[1], "an action name")
@@ -310,7 +317,7 @@ def _action(sec: SList, vocab: Vocabulary) -> ast.Action:
     if ":parameters" in fields:
         params = _params(_expect_list(fields[":parameters"], "a parameter list '(?x - type ...)'"), vocab)
     scope = {p.name: p.types for p in params}
-    fp = _FormulaParser(vocab)
+    fp = _FormulaParser(vocab, diag)
     pre = ast.TRUE
     if ":precondition" in fields and not _is_empty(fields[":precondition"]):
         pre = fp.formula(fields[":precondition"], scope)
@@ -352,8 +359,9 @@ def _has_nondeterminism(eff) -> bool:
 class _FormulaParser:
     """Formulas and effects over a vocabulary, with variables from ``scope``."""
 
-    def __init__(self, vocab: Vocabulary):
+    def __init__(self, vocab: Vocabulary, diag: Diagnostics):
         self.vocab = vocab
+        self.diag = diag
 
     # ------------------------------------------------------------- terms
     def term(self, node, scope: dict) -> str:
@@ -374,17 +382,22 @@ class _FormulaParser:
         if len(args) != len(params):
             raise error_at(node, f"{kind} '{name}' takes {len(params)} argument(s), found {len(args)}")
         for arg, src, param in zip(args, node[1:], params):
-            self.check_type(arg, src, param, name, scope)
+            self.check_type(arg, src, param, name, scope, kind)
         return args
 
-    def check_type(self, arg: str, src, param: ast.Param, name: str, scope: dict) -> None:
+    def check_type(self, arg: str, src, param: ast.Param, name: str, scope: dict, kind: str) -> None:
+        """A term no object of the declared type can bind is read as written: the atom
+        is the tuple of what the term binds (docs/pddl-frontend.md, argument types)."""
         have = self._term_types(arg, scope)
         if not self.vocab.compatible(have, param.types):
-            raise error_at(
-                src,
-                f"type mismatch: '{arg}' is of type {'/'.join(have)} but argument "
-                f"{param.name} of '{name}' needs {'/'.join(param.types)}",
-            )
+            self._mismatch(f"'{arg}' is of type {'/'.join(have)}", have, src, param, name, kind)
+
+    def _mismatch(self, what: str, have: tuple, src, param: ast.Param, name: str, kind: str) -> None:
+        self.diag.lenient(
+            ("argument type", kind, name, param.name, have, src.file),
+            f"type mismatch: {what} but argument {param.name} of '{name}' needs {'/'.join(param.types)}",
+            _loc(src),
+        )
 
     def atom(self, node, scope: dict) -> ast.Atom:
         node = _expect_list(node, "an atom '(PREDICATE ...)'")
@@ -482,10 +495,9 @@ class _FormulaParser:
         amount = node[2]
         if isinstance(amount, Sym):
             value = _number(amount)
-            if value < 0:
-                raise error_at(amount, "action costs must not be negative")
-            if value > ast.MAX_COST:
-                raise error_at(amount, f"action costs must be at most {ast.MAX_COST:g}, found '{amount}'")
+            problem = cost_error(value, str(amount))
+            if problem:
+                raise error_at(amount, problem)
             return ast.Increase(value)
         amount = _expect_list(amount, "a number or a function term")
         if not amount:
@@ -521,6 +533,8 @@ def _number(sym: Sym) -> float:
         raise error_at(sym, f"expected a number, found '{sym}'") from None
     if value != value or value in (float("inf"), float("-inf")):
         raise error_at(sym, f"expected a finite number, found '{sym}'")
+    if value == 0 and cost_error(0.0, str(sym)):  # too small for a double: it would be read as 0
+        raise error_at(sym, f"'{sym}' is too close to 0 for a double (it would be read as 0)")
     return value
 
 
@@ -528,23 +542,23 @@ def _number(sym: Sym) -> float:
 _PROBLEM_SECTIONS = {"domain", "requirements", "objects", "init", "human-init", "goal", "robot-goal", "metric"}
 
 
-def parse_problem(text: str, vocab: Vocabulary, file: str = "<string>") -> ast.Problem:
-    return _problem_from(parse_sexprs(text, file), vocab, file)
+def parse_problem(text: str, vocab: Vocabulary, file: str = "<string>", diagnostics: Diagnostics | None = None,
+                  domain_names: tuple = ()) -> ast.Problem:
+    """``domain_names``: the names of the domains given with it, which the problem's
+    ``:domain`` should name (a warning if it does not)."""
+    return _problem_from(parse_sexprs(text, file), vocab, file, diagnostics or Diagnostics(), domain_names)
 
 
-def load_problem(path: str, vocab: Vocabulary) -> ast.Problem:
-    return _problem_from(parse_file(path), vocab, path)
+def load_problem(path: str, vocab: Vocabulary, diagnostics: Diagnostics | None = None,
+                 domain_names: tuple = ()) -> ast.Problem:
+    return _problem_from(parse_file(path), vocab, path, diagnostics or Diagnostics(), domain_names)
 
 
-def _problem_from(exprs: list, domain_vocab: Vocabulary, file: str) -> ast.Problem:
+def _problem_from(exprs: list, domain_vocab: Vocabulary, file: str, diag: Diagnostics,
+                  domain_names: tuple) -> ast.Problem:
     name, sections, top = _parse_define(exprs, file, "problem")
     secs = _sections(sections, _PROBLEM_SECTIONS, "problem")
-    if "domain" not in secs:
-        raise error_at(top, "expected a '(:domain NAME)' section")
-    dsec = secs["domain"]
-    if len(dsec) != 2:
-        raise error_at(dsec, "expected '(:domain NAME)'")
-    domain_name = _expect_name(dsec[1], "a domain name")
+    domain_name = _domain_name(secs.get("domain"), top, diag, domain_names)
     _requirements(secs.get("requirements"))
     vocab = domain_vocab.copy()
     objects = {}
@@ -558,7 +572,7 @@ def _problem_from(exprs: list, domain_vocab: Vocabulary, file: str) -> ast.Probl
                 raise error_at(sym, f"object '{sym}' is a domain constant of type '{vocab.objects[sym]}'")
             objects[str(sym)] = types[0]
             vocab.objects[str(sym)] = types[0]
-    fp = _GroundParser(vocab)
+    fp = _GroundParser(vocab, diag)
     if "init" not in secs:
         raise error_at(top, "expected an '(:init ...)' section")
     init = fp.init(secs["init"])
@@ -577,7 +591,7 @@ def _problem_from(exprs: list, domain_vocab: Vocabulary, file: str) -> ast.Probl
         metric = ("minimize", ast.FTerm(TOTAL_COST))
     return ast.Problem(
         name=str(name),
-        domain_name=str(domain_name),
+        domain_name=domain_name,
         objects=objects,
         init=init,
         goal=goal,
@@ -587,20 +601,44 @@ def _problem_from(exprs: list, domain_vocab: Vocabulary, file: str) -> ast.Probl
         file=file,
         loc=_loc(top),
         vocab=vocab,
+        diagnostics=diag,
     )
+
+
+def _domain_name(dsec, top: SList, diag: Diagnostics, given: tuple) -> str | None:
+    """The problem's ``:domain``, None if it has none. The domains given with the
+    problem are what it is read with, so a missing or other name is only a warning
+    (the IPC ring problems name 'ring-d-N' for the domain 'ring'; some published
+    files have no ``:domain``)."""
+    given = tuple(dict.fromkeys(given))
+    names = " and ".join(f"'{n}'" for n in given)
+    if len(given) > 1:
+        read_with = f"the domains given are {names}; read with them"
+    elif given:
+        read_with = f"the domain given is {names}; read with it"
+    else:
+        read_with = "read with the domain given"
+    if dsec is None:
+        diag.warn(("domain", "missing"), f"the problem has no '(:domain NAME)' section; {read_with}", _loc(top))
+        return None
+    if len(dsec) != 2:
+        raise error_at(dsec, "expected '(:domain NAME)'")
+    name = _expect_name(dsec[1], "a domain name")
+    if given and name not in given:
+        diag.warn(("domain", "name"), f"the problem names domain '{name}' but {read_with}", _loc(name))
+    return str(name)
 
 
 class _GroundParser(_FormulaParser):
     """Inits and goals: ground, so arguments must be objects of fitting types."""
 
-    def check_type(self, arg: str, src, param: ast.Param, name: str, scope: dict) -> None:
-        super().check_type(arg, src, param, name, scope)
-        if not arg.startswith("?") and not self.vocab.fits(self.vocab.objects[arg], param.types):
-            raise error_at(
-                src,
-                f"type mismatch: object '{arg}' is of type {self.vocab.objects[arg]} but argument "
-                f"{param.name} of '{name}' needs {'/'.join(param.types)}",
-            )
+    def check_type(self, arg: str, src, param: ast.Param, name: str, scope: dict, kind: str) -> None:
+        if arg.startswith("?"):  # a quantified variable of a goal
+            super().check_type(arg, src, param, name, scope, kind)
+            return
+        have = self.vocab.objects[arg]
+        if not self.vocab.fits(have, param.types):  # an object has one type: it must be a subtype
+            self._mismatch(f"object '{arg}' is of type {have}", (have,), src, param, name, kind)
 
     def section_formula(self, sec: SList, what: str):
         if len(sec) != 2:

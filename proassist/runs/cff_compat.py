@@ -30,18 +30,20 @@ GIVE_UP = 3  # a limit or planner failure: no answer printed (Conformant-FF woul
 
 
 def cff_compatible(domain_path: str, problem_path: str, mode: str = "satisficing",
-                   time_limit: float | None = None) -> int:
+                   time_limit: float | None = None, strict: bool = False) -> int:
     """Plan and print in Conformant-FF's format; returns the exit status."""
     t0 = time.perf_counter()
     with run_clock(time_limit) as clock:  # the whole run's, like conformant's
         try:
-            ct = ground_conformant(load_conformant(domain_path, problem_path))
+            model = load_conformant(domain_path, problem_path, strict)
+            sys.stderr.writelines(f"warning: {w}\n" for w in model.warnings)
+            ct = ground_conformant(model)
             init = InitialBelief(ct.init)  # components only; never listed here
         except (InputError, RecursionError) as exc:
             sys.stderr.write(f"{exc if isinstance(exc, InputError) else 'input nested too deeply'}\n")
             return 1
         goal = ct.task.goal
-        if not goal or (0, 0) in goal:  # static facts decided it, as Conformant-FF's simplification does
+        if goal in ((), ((0, 0),)):  # static facts decided it, as Conformant-FF's simplification does
             sys.stdout.write(format_goal_simplified(bool(goal)))
             return 1
         clock.phase = "the search for a plan"

@@ -41,7 +41,15 @@ class _Checked:
 
 
 @dataclass(frozen=True, kw_only=True)
-class QueryRunConfig(_Checked):
+class ReadConfig(_Checked):
+    """How the PDDL files are read: every run reads some (docs/pddl-frontend.md)."""
+
+    strict: bool = option(False, "Refuse an argument whose type the predicate or function does not declare "
+                          "(by default it is read as written, with a warning).")
+
+
+@dataclass(frozen=True, kw_only=True)
+class QueryRunConfig(ReadConfig):
     """A run that asks H's planner about many beliefs (solve, batch, evaluate)."""
 
     planner: PlannerConfig = field(default_factory=PlannerConfig)
@@ -63,7 +71,8 @@ class QueryRunConfig(_Checked):
 @dataclass(frozen=True, kw_only=True)
 class SolveConfig(QueryRunConfig):
     search: SearchParams = field(default_factory=SearchParams)
-    exact: bool = option(False, "Exhaustive search with branch-and-bound: the certified optimum (small instances).")
+    exact: bool = option(False, "Exhaustive search with branch-and-bound (small instances): the certified "
+                         "optimum with an optimal planner (docs/search.md).")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -72,18 +81,19 @@ class EvaluateConfig(QueryRunConfig):
 
 
 @dataclass(frozen=True, kw_only=True)
-class ValidateConfig(_Checked):
+class ValidateConfig(ReadConfig):
     max_belief: int = _max_belief()
 
 
 @dataclass(frozen=True, kw_only=True)
-class JointValidateConfig(_Checked):
+class JointValidateConfig(ReadConfig):
     """``proassist validate``: a joint plan checked without trusting its record."""
 
     planner: PlannerConfig = field(default_factory=lambda: PlannerConfig(JOINT_CHECK_PLANNER))
     time_limit: float = option(JOINT_CHECK_TIME_S, "Seconds for the whole check: reading, grounding, planning H's "
                                "unassisted problem anew (its optimal cost is condition 4's bound) and the "
-                               "validation; a check that reaches it gives no verdict, exit 3.", low=0, low_open=True, high=MAX_SECONDS)
+                               "validation; a check that reaches it gives no verdict, exit 3.", low=0, low_open=True,
+                               high=MAX_SECONDS)
     max_belief: int = _max_belief()
     memory_limit: float | None = _memory_limit()
     budget: int | None = option(None, "L (default: the JSON's 'budget', else 15).", short="-L", low=1,
@@ -106,7 +116,7 @@ class JointValidateConfig(_Checked):
 
 
 @dataclass(frozen=True, kw_only=True)
-class ConformantConfig(_Checked):
+class ConformantConfig(ReadConfig):
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     time_limit: float = option(
         CONFORMANT_TIME_S, "Seconds for the whole run: reading, grounding, the search (given what is left) and "

@@ -10,6 +10,7 @@ from ..belief.errors import BeliefTooLarge
 from ..belief.initial import InitialBelief
 from ..ground.conformant import ground_conformant
 from ..planners import SOLVED, make_planner
+from ..planners.registry import check_supported
 from ..validate.conformant import validate_conformant
 from . import sources
 from .config import ConformantConfig
@@ -38,9 +39,10 @@ def run_conformant(domain_path, problem_path: str | None = None, config: Conform
         t0 = time.perf_counter()
         planner, max_belief = config.planner.planner, config.max_belief
         clock.phase = "parsing"
-        model, _ = sources.conformant(domain_path, problem_path)
+        model, _ = sources.conformant(domain_path, problem_path, config.strict)
         clock.phase = "grounding"
         ct = ground_conformant(model)
+        check_supported(planner, ct.task, config.planner.mode)  # before B0: a refusal needs no belief
         init = InitialBelief(ct.init, max_belief)  # components only: B0 is listed where a planner needs it
         clock.phase = "the search for a plan"
         clock.check()
@@ -57,6 +59,7 @@ def run_conformant(domain_path, problem_path: str | None = None, config: Conform
             "planner": planner,
             "message": result.message,
             "stats": {k: v for k, v in result.stats.items() if k != "time_s"},
+            "warnings": list(model.warnings),
         }
         if result.status == SOLVED and not validate:  # the caller validates separately (benchmarks)
             record["valid"] = None

@@ -26,7 +26,7 @@ def run_evaluate(problem: str, robot_plan: list, robot_domain=None, human_domain
 
 def _evaluate(problem, robot_plan, robot_domain, human_domain, config: EvaluateConfig, clock) -> dict:
     clock.phase = "parsing"
-    model, problem = sources.macopp(problem, robot_domain, human_domain)
+    model, problem = sources.macopp(problem, robot_domain, human_domain, config.strict)
     clock.phase = "grounding"
     inst = ground_macopp(model)
     b0 = InitialBelief(inst.human_init, config.max_belief).states()
@@ -36,8 +36,8 @@ def _evaluate(problem, robot_plan, robot_domain, human_domain, config: EvaluateC
         raise InputError(f"robot plan: {exc}") from None
     out = {"robot_plan": robot_plan, "steps": step_entries(inst, b0, steps), "k": len(robot_plan),
            "budget": config.budget, "planner": config.planner.planner, "problem": problem,
-           "problem_name": model.problem.name, "domain": model.problem.domain_name,
-           "belief_shares": belief_shares(inst, b0, steps)}
+           "problem_name": model.problem.name, "domain": model.domain_name,
+           "belief_shares": belief_shares(inst, b0, steps), "warnings": list(model.warnings)}
     clock.phase = "the replay"
     with make_planner(config.planner.planner, inst.task, config.limits, model=human_model(model),
                       **config.planner.options()) as h:

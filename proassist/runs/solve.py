@@ -9,13 +9,15 @@ import os
 import time
 from collections import Counter
 
-from ..belief.encode import write_conformant
 from ..belief.initial import InitialBelief
 from ..belief.update import replay
-from ..files import make_folder, write_text
+from ..files import OutputError, make_folder, write_text
 from ..ground.macopp import ground_macopp
 from ..pddl.loader import ConformantModel
 from ..planners import LIMIT, SOLVED, UNSOLVABLE, make_planner
+from ..planners.cff.dialect import QueryWriter
+from ..planners.registry import check_supported
+from ..search.certificate import certificate
 from ..search.compiled import CompiledTreeSearch
 from ..search.compiled import wanted as compiled_search
 from ..search.completion import better
@@ -36,7 +38,8 @@ from .deadline import RunClock, RunTimeLimit, run_clock, unchecked
 
 class PlannerLimit(RuntimeError):
     """H's unassisted problem could not be solved within the planner's limits, or the
-    planner failed on it (``status``: LIMIT or FAILED)."""
+    planner failed on it (``status``: the planner's answer, e.g. limit, exceeds-planner
+    or failed)."""
 
     def __init__(self, message: str, status: str = LIMIT):
         self.status = status
@@ -53,19 +56,32 @@ def finite_or_none(x):
 
 
 class ProblemDumper:
-    """--dump-problems: the conformant PDDL emitted for each evaluated belief."""
+    """--dump-problems: the conformant PDDL emitted for each evaluated belief, as the
+    cff backend writes it; domain.pddl is rewritten whenever a node needs world atoms
+    it does not declare yet, so every node file runs with the domain beside it."""
 
     def __init__(self, folder: str, model, inst):
         make_folder(folder)
-        self.folder, self.model, self.inst, self.count = folder, model, inst, 0
+        self.folder, self.count = folder, 0
+        self.writer = QueryWriter(human_model(model), inst.task)
+        self.declared = None  # world predicates domain.pddl declares
 
     def __call__(self, belief) -> None:
         self.count += 1
-        dom, prob = write_conformant(self.model.human, self.model.problem, self.inst.task, belief,
-                                     name=f"node-{self.count}")
-        if self.count == 1:
-            write_text(os.path.join(self.folder, "domain.pddl"), dom)
-        write_text(os.path.join(self.folder, f"node-{self.count:05d}.pddl"), prob)
+        enc = self.writer.belief(belief)
+        if self.declared is None or not self.declared.issuperset(enc.world_predicates):
+            self.declared = (self.declared or set()) | set(enc.world_predicates)
+            _write_atomically(os.path.join(self.folder, "domain.pddl"), self.writer.domain(sorted(self.declared)))
+        write_text(os.path.join(self.folder, f"node-{self.count:05d}.pddl"),
+                   self.writer.problem(enc, name=f"node-{self.count}"))
+
+
+def _write_atomically(path: str, text: str) -> None:
+    write_text(path + ".tmp", text)
+    try:
+        os.replace(path + ".tmp", path)
+    except OSError as exc:
+        raise OutputError(path, exc) from None
 
 
 class SolveSession:
@@ -79,14 +95,17 @@ class SolveSession:
         self.clock = clock or RunClock(None)
         self.planner_name = config.planner.planner
         self.clock.phase = "parsing"
-        self.model, self.problem = sources.macopp(problem, robot_domain, human_domain)
+        self.model, self.problem = sources.macopp(problem, robot_domain, human_domain, config.strict)
         self.clock.phase = "grounding"
         self.inst = ground_macopp(self.model)
+        check_supported(self.planner_name, self.inst.task, config.planner.mode)  # before B0 is listed
         self.clock.phase = "the listing of H's initial belief"
         self.b0 = InitialBelief(self.inst.human_init, config.max_belief).states()
-        self.warnings = []
+        self.warnings = list(self.model.warnings)  # the front end's, then the run's own
         if self.inst.init_state not in self.b0:
-            self.warnings.append("the true initial state is not in H's initial belief (H holds a wrong belief)")
+            file, line, col = (self.model.problem.human_init or self.model.problem.init).loc
+            self.warnings.append(f"{file}:{line}:{col}: the true initial state is not in H's initial belief "
+                                 "(H holds a wrong belief)")
         self.planner = make_planner(self.planner_name, self.inst.task, config.limits, model=human_model(self.model),
                                     **config.planner.options())
         try:
@@ -117,7 +136,7 @@ class SolveSession:
 
     def mcts(self, params: SearchParams, progress=None, compiled: bool | None = None):
         """Algorithm 1, compiled where built (search/compiled.py); the tree is the search's."""
-        search_class = CompiledTreeSearch if compiled_search(compiled) else UtilityTreeSearch
+        search_class = CompiledTreeSearch if compiled_search(compiled, self.inst) else UtilityTreeSearch
         search = search_class(self.expander(params), self.evaluator, params, progress=progress)
         search.run(self.root())
         return search
@@ -156,13 +175,16 @@ class SolveSession:
             "time_s": None, "steps": [], "valid": False, "budget": params.budget,
             "planner": self.planner_name, "search": "exact" if exact else "mcts", "seed": params.seed,
             "stats": stats, "warnings": list(self.warnings),
-            "domain": self.model.problem.domain_name, "size": self.size(),
+            "domain": self.model.domain_name, "size": self.size(),
             "problem": self.problem, "problem_name": self.model.problem.name,
             "unassisted_plan": list(self.alone.plan), "problems": [],
             "belief_shares": belief_shares(self.inst, self.b0, []),
         }
         if exact:
-            rec["certified"] = search.complete
+            caps = self.planner.capabilities
+            rec["certified"], rec["certificate"] = certificate(search.complete, search.stop_reason, self.planner_name,
+                                                               caps.optimal, self.evaluator.planner_limits)
+            rec["exhaustive"] = search.complete
         if best is None:
             rec["reason"] = _no_plan_reason(self.inst, self.unassisted, params, exact, search, self.evaluator)
         else:

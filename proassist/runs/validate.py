@@ -69,6 +69,7 @@ def run_validate(problem, given: dict, config: JointValidateConfig = JointValida
         "belief_sizes": v.belief_sizes, "problem": problem, "domain": model.problem.domain_name,
         "problem_name": model.problem.name,
         "steps": step_entries(inst, b0, replayed), "belief_shares": belief_shares(inst, b0, replayed),
+        "warnings": list(model.warnings),
     })
     if cost is not None and 0 < unassisted < math.inf:
         rec["decrease_pct"] = round(100.0 * (unassisted - cost) / unassisted, 4)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import os
 
+from ..ground.formula import Formula
 from ..ground.macopp import FULL, NULL, TOKEN, VARIANT
 from ..ground.nondet import All, OneOf, Sets, Unknown, When
 from ..ground.task import actions_bytes, dnf_bytes, state_bytes
@@ -35,14 +36,35 @@ def built() -> bool:
     return _search is not None
 
 
-def wanted(compiled: bool | None = None) -> bool:
-    """Whether to run the compiled search: by default where built and not
-    PROASSIST_PURE_PYTHON=1; ``compiled=True`` insists."""
+def wanted(compiled: bool | None = None, inst=None) -> bool:
+    """Whether to run the compiled search: by default where built, not
+    PROASSIST_PURE_PYTHON=1 and every condition of the instance ``inst`` a DNF (the core
+    reads DNF terms; formulas, ground/formula.py, stay with the Python search);
+    ``compiled=True`` insists."""
     if compiled is None:
-        return built() and os.environ.get("PROASSIST_PURE_PYTHON", "") in ("", "0")
+        return (built() and os.environ.get("PROASSIST_PURE_PYTHON", "") in ("", "0")
+                and (inst is None or not has_formula(inst)))
     if compiled and not built():
         raise RuntimeError("the compiled search was not built (pip install . builds it)")
+    if compiled and inst is not None and has_formula(inst):
+        raise RuntimeError("the compiled search reads DNF conditions only; this instance has a formula")
     return compiled
+
+
+def has_formula(inst) -> bool:
+    """Whether some condition the search reads is a Formula rather than a DNF."""
+    def tree(t) -> bool:
+        if isinstance(t, When):
+            return isinstance(t.cond, Formula) or tree(t.effect)
+        return isinstance(t, (OneOf, All)) and any(tree(p) for p in t.parts)
+
+    def action(a) -> bool:
+        return isinstance(a.pre, Formula) or any(e.cond is not None for e in a.effects)
+
+    return (isinstance(inst.task.goal, Formula) or isinstance(inst.robot_goal, Formula)
+            or any(action(a) for a in inst.task.actions)
+            or any(action(ra.action) or isinstance(ra.variant_pre, Formula)
+                   or (ra.variant_effect is not None and tree(ra.variant_effect)) for ra in inst.robot))
 
 
 class CompiledTreeSearch:

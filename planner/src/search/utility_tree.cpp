@@ -115,7 +115,7 @@ int UtilityTree::update(int belief, const RobotAction& ra, int true_next) {
             const Word* s = b + size_t(k) * W;
             for (int c : inst_.by_token[ra.token]) {
                 const Action& a = inst_.robot[c].act;
-                if (!dnf_holds(a.pre, s, W)) continue;
+                if (!holds(a.pre, s, W)) continue;
                 apply_action(a, s, buf2_.data(), W);
                 add(buf2_.data());
             }
@@ -124,7 +124,7 @@ int UtilityTree::update(int belief, const RobotAction& ra, int true_next) {
     case View::Full:
         for (int k = 0; k < n; ++k) {
             const Word* s = b + size_t(k) * W;
-            if (!dnf_holds(ra.act.pre, s, W)) continue;
+            if (!holds(ra.act.pre, s, W)) continue;
             apply_action(ra.act, s, buf2_.data(), W);
             add(buf2_.data());
         }
@@ -204,11 +204,7 @@ int UtilityTree::pick(int n) {
     if (!nodes_[n].h_known) {
         nodes_[n].h_known = true;
         std::vector<double> dist;
-        for (int i : un) {
-            apply_action(inst_.robot[i].act, states_.get(nodes_[n].state), buf_.data(), inst_.W);
-            const Word* s = buf_.data();
-            dist.push_back(side_.compute([s](int f) { return test_bit(s, f); }));
-        }
+        for (int i : un) dist.push_back(side_goal_h(successor(inst_.robot[i].act, nodes_[n].state)));
         nodes_[n].untried_h = std::move(dist);
     }
     std::vector<double>& dist = nodes_[n].untried_h;
@@ -221,6 +217,14 @@ int UtilityTree::pick(int n) {
     dist.erase(dist.begin() + j);
     un.erase(un.begin() + j);
     return i;
+}
+
+// h_max of a true state to R's side goal (guidance.py's HMax, remembered by state as it is)
+double UtilityTree::side_goal_h(int state) {
+    auto hit = side_h_.find(state);
+    if (hit != side_h_.end()) return hit->second;
+    const Word* s = states_.get(state);
+    return side_h_[state] = side_.compute([s](int f) { return test_bit(s, f); });
 }
 
 bool UtilityTree::dominated(int child, int by) const {
@@ -354,7 +358,7 @@ bool UtilityTree::reaches_goal(int state, const std::vector<int>& plan) {
     const int W = inst_.W;
     Words a(states_.get(state), states_.get(state) + W), b(W);
     for (int i : plan) {
-        if (i < 0 || i >= int(inst_.human.size()) || !dnf_holds(inst_.human[i].pre, a.data(), W)) return false;
+        if (i < 0 || i >= int(inst_.human.size()) || !holds(inst_.human[i].pre, a.data(), W)) return false;
         apply_action(inst_.human[i], a.data(), b.data(), W);
         a.swap(b);
     }
