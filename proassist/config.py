@@ -22,6 +22,7 @@ MAX_WHOLE = 2**31 - 1
 MAX_REAL = 1e9
 MAX_SECONDS = 1e6  # every time limit (~11.6 days): the planner's waits cannot be longer
 MAX_GIB = 2.0**20  # a memory limit (1 PiB), beyond any address space in use
+MIN_GIB = 0.25  # below it, proassist's own interpreter and imports fail before any run
 
 
 class OptionError(InputError):
@@ -38,6 +39,7 @@ class Spec:
     low: float | None = None  # the smallest value allowed
     high: float | None = None
     low_open: bool = False  # low itself is not allowed
+    nonzero_low: float | None = None  # a value other than 0 (which means "none") must be at least this
     choices: tuple | None = None
     optional: bool = False  # None is allowed (and means "none" / "the default")
     negation: str | None = None  # a boolean's off switch ("--no-polish"); without one, a flag
@@ -114,6 +116,8 @@ def _check_number(where: str, value, kind: type, s: Spec) -> None:
         raise OptionError(f"{where}: expected a finite number, got {value!r}")
     if s.low is not None and (value < s.low or (s.low_open and value == s.low)):
         raise OptionError(f"{where}: must be {'>' if s.low_open else '≥'} {s.low:g}, got {_shown(value)}")
+    if s.nonzero_low is not None and value != 0 and value < s.nonzero_low:
+        raise OptionError(f"{where}: must be 0 (none) or at least {s.nonzero_low:g}, got {_shown(value)}")
     high = s.high if s.high is not None else MAX_WHOLE if kind is int else MAX_REAL
     if value > high:
         raise OptionError(f"{where}: must be ≤ {high:g}, got {_shown(value)}")

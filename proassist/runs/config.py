@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..config import DEFAULT_MAX_BELIEF, MAX_GIB, MAX_SECONDS, OptionError, check, option
+from ..config import DEFAULT_MAX_BELIEF, MAX_GIB, MAX_SECONDS, MIN_GIB, OptionError, check, option
 from ..planners import Limits
 from ..planners.config import PlannerConfig
 from ..search.params import SearchParams
@@ -31,7 +31,8 @@ def _memory_limit():
     return option(None, "Cap the run's memory at GIB GiB (default: 3/4 of the physical memory, shared among a "
                   "batch's --jobs); a run that "
                   "reaches it ends in a memory limit, exit 3. 0: no cap (the reference planner then stops at 2·10^6 "
-                  "stored beliefs instead).", low=0, high=MAX_GIB, optional=True, metavar="GIB")
+                  "stored beliefs instead).", low=0, nonzero_low=MIN_GIB, high=MAX_GIB, optional=True,
+                  metavar="GIB")
 
 
 @dataclass(frozen=True, kw_only=True)
