@@ -6,10 +6,12 @@ flipped, tokens edited, the text cut short, huge or tiny numbers, odd unicode, a
 folder, a FIFO, a device or a missing path for a file, undefined names, wrong
 arities, a contradictory initial state, thousands of extra objects, option values
 out of range — and runs the command on it, with a short time limit and a memory cap
-of its own. A run fails when the command:
+of its own; a few valid runs get TERM, HUP or INT while they search. A run fails when
+the command:
 
 - prints a Python traceback, or exits 70 (an internal error);
-- exits with a code that is not documented (cli/exits.py), or dies by a signal;
+- exits with a code that is not documented (cli/exits.py), or dies by a signal
+  (a signal sent must give 128 + its number, unless the run ended before it);
 - does not exit within ``--hang-s`` seconds (it is then killed);
 - was given ``--json`` and did not print exactly one strict JSON object (with a
   "status" on every exit but 0 and 1);
@@ -53,6 +55,7 @@ SIGNAL_EXITS = {exits.HANGUP, exits.INTERRUPTED, exits.TERMINATED}  # never sent
 
 CONFORMANT = ["bt/bomb_b5-t1", "blocksworld/ipc08-blocks-2", "uts/uts_k-01", "safe/safe_safe-2",
               "emptyroom/emptyroom_d4-g2"]
+LONG = "blocksworld/ipc08-blocks-4"
 MACOPP = [REPO / "tests" / "data" / "toy" / "p.pddl", REPO / "pddl" / "usar" / "p01.pddl"]
 
 HOSTILE_NUMBERS = ["inf", "-inf", "nan", "NaN", "-1", "0", "-0", "1e300", "1e-320", "1e308", "-1e308",
@@ -283,6 +286,7 @@ class Base:
     def __init__(self, root: pathlib.Path, bench: pathlib.Path, limit_s: float, memory_gib: float):
         self.root, self.limit, self.memory = root, limit_s, memory_gib
         self.conformant = [bench / name for name in CONFORMANT]
+        self.long = bench / LONG  # searched until the time limit: for the signal cases
         self.plans, self.joint = {}, {}
         for folder in self.conformant:
             plan = root / f"{folder.name}.plan"
@@ -315,12 +319,36 @@ class Base:
 
 
 COMMANDS = [("conformant", 30), ("solve", 22), ("validate-conformant", 10), ("evaluate", 10), ("validate", 12),
-            ("batch", 6), ("report", 4), ("options", 6)]
+            ("batch", 6), ("report", 4), ("options", 6), ("signal", 4)]
+SIGNALS = (signal.SIGTERM, signal.SIGHUP, signal.SIGINT)
+
+
+def signal_case(rng, base: Base, folder: pathlib.Path) -> dict:
+    """A valid run that is still searching when TERM, HUP or INT is sent to the command
+    alone (as ``kill PID`` does), after 0.1 to 1.5 s: it must exit 128 + the signal's
+    number (or have finished before it), its workers gone, its temporary folder empty."""
+    command = rng.choice(["conformant", "solve", "batch"])
+    lim = f"{base.limit:g}"
+    if command == "conformant":
+        argv = ["conformant", str(base.long / "domain.pddl"), str(base.long / "problem.pddl"), "--time-limit", lim,
+                "--workers", str(rng.choice([1, 2]))]
+    elif command == "solve":
+        argv = ["solve", str(REPO / "pddl" / "usar" / "p05.pddl"), "-m", "1000000", "--run-time-limit", lim]
+    else:
+        argv = ["batch", str(REPO / "pddl" / "usar" / "p05.pddl"), "-m", "1000000", "--seeds", "0-3", "--jobs", "2",
+                "--run-time-limit", lim, "--out", str(folder / "r.jsonl")]
+    as_json = command != "batch" and rng.random() < 0.5
+    sig = rng.choice(SIGNALS)
+    return {"command": command, "mutation": f"signal: {sig.name}", "kind": f"signal {sig.name}",
+            "argv": argv + (["--json"] if as_json else []), "json": as_json,
+            "signal": (int(sig), round(rng.uniform(0.1, 1.5), 3))}
 
 
 def make_case(rng, base: Base, folder: pathlib.Path) -> dict:
     """The command line of one run, its files in ``folder``; what was mutated."""
     command = rng.choices([c for c, _ in COMMANDS], [w for _, w in COMMANDS])[0]
+    if command == "signal":
+        return signal_case(rng, base, folder)
     option_only = command == "options"
     if option_only:
         command = rng.choice(list(OPTIONS))
@@ -394,9 +422,10 @@ def make_case(rng, base: Base, folder: pathlib.Path) -> dict:
 
 
 # -------------------------------------------------------------------- one run
-def run_child(argv: list, folder: pathlib.Path, hang_s: float) -> dict:
+def run_child(argv: list, folder: pathlib.Path, hang_s: float, send: tuple | None = None) -> dict:
     """``proassist ARGV`` in a forked child: its exit code (negative: killed by that
-    signal; None: killed after hang_s), stdout, stderr, and what it left behind."""
+    signal; None: killed after hang_s), stdout, stderr, and what it left behind.
+    ``send``: (signal, seconds) to send that signal to the child alone after so long."""
     out, err, tmp = folder / "stdout", folder / "stderr", folder / "tmp"
     tmp.mkdir()
     sys.stdout.flush()
@@ -411,6 +440,9 @@ def run_child(argv: list, folder: pathlib.Path, hang_s: float) -> dict:
         if done:
             status = os.waitstatus_to_exitcode(st)
             break
+        if send and time.monotonic() - t0 >= send[1]:
+            os.kill(pid, send[0])
+            send = None
         if time.monotonic() - t0 > hang_s:
             os.killpg(pid, signal.SIGKILL)
             os.waitpid(pid, 0)
@@ -476,14 +508,16 @@ def _group_members(pgid: int) -> list:
 def failures_of(case: dict, r: dict) -> list:
     """What is wrong with how the command ended (empty: it held)."""
     bad = []
+    sent = case["signal"][0] if case.get("signal") else None
     if r["exit"] is None:
         bad.append("hang")
     elif r["exit"] < 0:
         bad.append(f"killed by {signal.Signals(-r['exit']).name}")
     elif r["exit"] == exits.INTERNAL:
         bad.append("exit 70")
-    elif r["exit"] not in DOCUMENTED or r["exit"] in SIGNAL_EXITS:
-        bad.append(f"undocumented exit {r['exit']}")
+    elif r["exit"] not in DOCUMENTED or (r["exit"] in SIGNAL_EXITS and (sent is None or r["exit"] != 128 + sent)):
+        bad.append(f"undocumented exit {r['exit']}" if r["exit"] not in DOCUMENTED else
+                   f"exit {r['exit']} without its signal")
     if "Traceback (most recent call last)" in r["stderr"]:
         bad.append("traceback")
     if r["exit"] == exits.BAD_INPUT and not r["stderr"].strip():
@@ -528,7 +562,7 @@ def fuzz(seed: int, runs: int, minutes: float, limit_s: float, memory_gib: float
             folder = root / f"run-{i}"
             folder.mkdir()
             case = make_case(rng, base, folder)
-            r = run_child(case["argv"], folder, hang_s)
+            r = run_child(case["argv"], folder, hang_s, case.get("signal"))
             bad = failures_of(case, r)
             counts["runs"] += 1
             counts["by_command"][case["command"]] += 1

@@ -35,6 +35,7 @@ def test_a_short_fuzz_run_finds_nothing(short_run):
 def test_the_same_seed_gives_the_same_inputs(tmp_path):
     class Base:  # what make_case reads of the base inputs, without running anything
         conformant = [tmp_path]
+        long, limit = tmp_path, 1.0
         plans = {tmp_path: "(a)\n"}
         results = tmp_path / "results.jsonl"
         joint = {p: '{"robot_plan": ["(a)"], "human_plan": ["(b)"], "alpha": 0.5}' for p in fuzz_cli.MACOPP}
@@ -73,7 +74,7 @@ def ended(code, stdout="", stderr="", left_running=0, left_files=()):
     (ended(None), "hang"),
     (ended(-11), "killed by SIGSEGV"),
     (ended(9, stderr="x"), "undocumented exit 9"),
-    (ended(143, stderr="x"), "undocumented exit 143"),  # nothing sends a signal here
+    (ended(143, stderr="x"), "exit 143 without its signal"),  # no signal was sent
     (ended(2), "exit 2 without a message"),
     (ended(0, stdout='{"cost": Infinity}'), "--json: not strict JSON"),
     (ended(0, stdout='{"a": 1}\n{"a": 2}'), "--json: not strict JSON"),
@@ -87,6 +88,10 @@ def test_each_rule_is_a_failure(result, why):
 
 
 def test_a_run_that_holds_is_not_a_failure():
+    term = {"json": False, "signal": (15, 0.5)}
+    assert fuzz_cli.failures_of(term, ended(143, "", "interrupted (SIGTERM)")) == []
+    assert fuzz_cli.failures_of(term, ended(0, "", "")) == []  # it finished first
+    assert fuzz_cli.failures_of(term, ended(130, "", "x")) == ["exit 130 without its signal"]
     assert fuzz_cli.failures_of({"json": True}, ended(2, '{"status": "error", "reason": "x"}', "p.pddl:1:2: x")) == []
     assert fuzz_cli.failures_of({"json": False}, ended(3, "", "limit: x")) == []
 

@@ -6,6 +6,7 @@ import sys
 
 import click
 
+from .. import signals
 from . import exits
 from .output import Answer, emit_json_if_possible
 
@@ -20,15 +21,25 @@ class JsonUsageErrors(click.Group):
         if not standalone_mode:
             return super().main(args, prog_name, complete_var, standalone_mode, **extra)
         argv = list(sys.argv[1:] if args is None else args)
+        as_json = "--json" in argv
         Answer.printed = False
-        try:
-            code = super().main(argv, prog_name, complete_var, standalone_mode=False, **extra)
-        except click.ClickException as exc:
-            exc.show()
-            if "--json" in argv and not Answer.printed:
-                emit_json_if_possible({"status": "error", "reason": exc.format_message()})
-            sys.exit(exc.exit_code)
-        except click.Abort:
-            click.echo("Aborted!", err=True)
-            sys.exit(1)
+        with signals.handled():  # from the start: a signal while click reads the options ends the same way
+            try:
+                code = super().main(argv, prog_name, complete_var, standalone_mode=False, **extra)
+            except click.ClickException as exc:
+                exc.show()
+                _end(exc.exit_code, "error", exc.format_message(), as_json, shown=True)
+            except click.Abort as exc:  # click's form of a KeyboardInterrupt (and of EOF at a prompt)
+                cause = exc.__cause__ or exc.__context__
+                if isinstance(cause, KeyboardInterrupt):
+                    _end(signals.exit_code(cause), "interrupted", f"interrupted ({cause or 'SIGINT'})", as_json)
+                _end(1, "error", "aborted", as_json)
         sys.exit(code if isinstance(code, int) else exits.OK)
+
+
+def _end(code: int, status: str, message: str, as_json: bool, shown: bool = False):
+    if not shown:
+        click.echo(message, err=True)
+    if as_json and not Answer.printed:
+        emit_json_if_possible({"status": status, "reason": message})
+    sys.exit(code)
