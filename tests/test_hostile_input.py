@@ -299,3 +299,24 @@ def test_validate_computes_j_at_the_alpha_asked_for(tmp_path):
     assert rec["objective"] == 0.25 * 4 + 0.75 * 1  # the JSON's objective (0) is not carried over
     bad = run("validate", TOY, path, "--alpha", "nan")
     assert bad.exit_code == exits.BAD_INPUT and "--alpha: expected a finite number" in bad.stderr
+
+
+# ---------------------------------------------------- a planner that fails (D15)
+@needs_shared
+def test_a_worker_that_dies_on_every_try_is_a_planner_failure_not_a_limit(monkeypatch):
+    """D15: a conformant run whose worker died ended as a "limit" (exit 3), unretried.
+    Now the query is asked once more, and a crash that repeats is exit 7 with its cause."""
+    from proassist.planners.native.pool import Pool, WorkerError
+
+    asked = []
+
+    def dies(self, queries):
+        asked.append(len(queries))
+        return [WorkerError("worker exited with status -9")] * len(queries)
+
+    monkeypatch.setattr(Pool, "run", dies)
+    r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", "--json")
+    assert asked == [1, 1]  # the query, and its one retry
+    assert r.exit_code == exits.PLANNER_FAILED and "H's planner failed" in r.stderr
+    rec = strict(r.stdout)
+    assert rec["status"] == "failed" and "status -9, on a retry too" in rec["message"]
