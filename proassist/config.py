@@ -22,7 +22,7 @@ MAX_WHOLE = 2**31 - 1
 MAX_REAL = 1e9
 MAX_SECONDS = 1e6  # every time limit (~11.6 days): the planner's waits cannot be longer
 MAX_GIB = 2.0**20  # a memory limit (1 PiB), beyond any address space in use
-MIN_GIB = 0.25  # below it, proassist's own interpreter and imports fail before any run
+MIN_GIB = 0.1  # below it the interpreter and its imports fail before any run (all commands run at 0.1)
 
 
 class OptionError(InputError):

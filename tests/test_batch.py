@@ -14,6 +14,7 @@ import pytest
 from cff_fakes import compat_wrapper, fake_binary
 from click.testing import CliRunner
 from conftest import REPO
+from processes import PARENT, live, wait_for
 from test_cli_solve import SOLVE_KEYS, TOY
 
 from proassist.cli import exits, main
@@ -47,17 +48,7 @@ def start(*args, cwd=None) -> subprocess.Popen:
 
 def children(pid: int) -> list:
     """Processes whose parent is ``pid`` (the runs of a batch)."""
-    found = []
-    for entry in os.listdir("/proc"):
-        if entry.isdigit():
-            try:
-                with open(f"/proc/{entry}/stat") as fh:
-                    fields = fh.read().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            if int(fields[1]) == pid and fields[0] != "Z":
-                found.append(int(entry))
-    return found
+    return live(PARENT, pid)
 
 
 def alive(pid: int) -> bool:
@@ -66,16 +57,6 @@ def alive(pid: int) -> bool:
             return fh.read().rsplit(")", 1)[1].split()[0] != "Z"
     except OSError:
         return False
-
-
-def wait_for(predicate, timeout: float = 60.0):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(0.1)
-    raise AssertionError("timed out waiting")
 
 
 @pytest.fixture

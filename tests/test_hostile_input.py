@@ -44,7 +44,7 @@ def strict(text: str):
     (["--memory-limit", "inf"], "--memory-limit: expected a finite number"),
     (["--memory-limit", "1e30"], "--memory-limit: must be ≤ 1.04858e+06"),
     (["--memory-limit", "nan"], "--memory-limit: expected a finite number"),
-    (["--memory-limit", "1e-320"], "--memory-limit: must be 0 (none) or at least 0.25"),  # the fuzzer's: exit 70
+    (["--memory-limit", "1e-320"], "--memory-limit: must be 0 (none) or at least 0.1"),  # the fuzzer's: exit 70
     (["--max-belief", "-1"], "--max-belief: must be ≥ 1"),
     (["--max-belief", "99999999999999999999999"], "--max-belief: must be ≤ 2.14748e+09"),
     (["--workers", "100000"], "--workers: must be ≤ 64"),

@@ -15,6 +15,7 @@ import pytest
 from proassist.cli import exits
 
 from conftest import BENCH, needs_shared
+from processes import GROUP, live, wait_for
 
 pytestmark = needs_shared
 
@@ -24,30 +25,7 @@ LONG = BENCH / "blocksworld" / "ipc08-blocks-4" if BENCH else None
 
 
 def group_members(pgid: int) -> list:
-    """Pids of live processes in process group ``pgid``, from /proc (zombies count as gone)."""
-    out = []
-    for name in os.listdir("/proc"):
-        if not name.isdigit():
-            continue
-        try:
-            with open(f"/proc/{name}/stat") as fh:
-                stat = fh.read()
-        except OSError:
-            continue
-        fields = stat.rsplit(")", 1)[1].split()  # after "pid (comm)": state, ppid, pgrp, ...
-        if int(fields[2]) == pgid and fields[0] != "Z":
-            out.append(int(name))
-    return out
-
-
-def wait_for(predicate, timeout: float):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(0.1)
-    raise AssertionError("timed out waiting")
+    return live(GROUP, pgid)
 
 
 @pytest.mark.parametrize("sig, code", [(signal.SIGTERM, exits.TERMINATED), (signal.SIGHUP, exits.HANGUP),
