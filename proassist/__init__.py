@@ -17,13 +17,14 @@ __all__ = [
     "load_instance", "instance_from_strings", "load_conformant_problem", "conformant_from_strings",
     "solve", "evaluate", "validate_joint_plan", "plan_conformant", "validate_conformant_plan",
     "Instance", "ConformantProblem", "SolveResult", "EvaluateResult", "Validation", "ConformantResult",
-    "LimitReached", "SolveConfig", "EvaluateConfig", "ConformantConfig", "ValidateConfig", "SearchParams",
-    "PlannerConfig", "InputError", "PDDLError", "OptionError",
+    "LimitReached", "SolveConfig", "EvaluateConfig", "ConformantConfig", "ValidateConfig",
+    "JointValidateConfig", "SearchParams", "PlannerConfig", "InputError", "PDDLError", "OptionError",
 ]
 
 _WHERE = {"PlannerConfig": "planners.config", "InputError": "pddl.errors", "PDDLError": "pddl.errors",
           "OptionError": "config", "SolveConfig": "runs.config", "EvaluateConfig": "runs.config",
-          "ConformantConfig": "runs.config", "ValidateConfig": "runs.config", "SearchParams": "search.params"}
+          "ConformantConfig": "runs.config", "ValidateConfig": "runs.config",
+          "JointValidateConfig": "runs.config", "SearchParams": "search.params"}
 
 
 def __getattr__(name: str):

@@ -320,3 +320,20 @@ def test_a_worker_that_dies_on_every_try_is_a_planner_failure_not_a_limit(monkey
     assert r.exit_code == exits.PLANNER_FAILED and "H's planner failed" in r.stderr
     rec = strict(r.stdout)
     assert rec["status"] == "failed" and "status -9, on a retry too" in rec["message"]
+
+
+@needs_shared
+def test_report_takes_lines_without_the_optional_fields(tmp_path, results_file):
+    """Found by scripts/fuzz_cli.py: a results line without time_s (a field the line
+    check lets be absent) made `report` exit 70 in its figures; a failed run without a
+    reason did the same in its tables."""
+    lines = [json.loads(ln) for ln in results_file.read_text().splitlines()]
+    lines[1]["status"] = "error"  # a failed run, whose reason the tables show
+    for ln in lines:
+        for optional in ("time_s", "reason", "domain", "run", "size", "params"):
+            ln.pop(optional, None)
+    path = tmp_path / "r.jsonl"
+    path.write_text("".join(json.dumps(ln) + "\n" for ln in lines))
+    r = run("report", path, "--out", tmp_path / "rep")
+    assert r.exit_code == exits.OK, r.stderr
+    assert (tmp_path / "rep" / "report.md").read_text().count("| error |") == 1

@@ -45,7 +45,7 @@ def index_page(cells: list, prov, pages: dict, report_command: str, written: str
     failures = [ln for c in cells for ln in c.failures]
     if failures:
         rows = "".join(f"<tr><td><code>{esc(ln['problem'])}</code></td><td>{float(ln['alpha']):g}</td>"
-                       f"<td>{esc(ln['seed'])}</td><td>{esc(ln['status'])}</td><td>{esc(ln['reason'])}</td></tr>"
+                       f"<td>{esc(ln['seed'])}</td><td>{esc(ln['status'])}</td><td>{esc(ln.get('reason', ''))}</td></tr>"
                        for ln in failures)
         out.append("<h2>Runs that did not finish</h2><div class=\"scroll\"><table><thead><tr><th>problem</th>"
                    f"<th>α</th><th>seed</th><th>status</th><th>reason</th></tr></thead><tbody>{rows}</tbody>"

@@ -94,7 +94,7 @@ def _time_vs_size(cells: list):
             xs, ss, killed = [], [], []
             for problem, lines in per_problem.items():
                 size = next((ln["size"].get(size_key) for ln in lines if ln.get("size")), None)
-                s = spread(ln["time_s"] for ln in lines if ln["status"] in FINISHED)
+                s = spread(ln.get("time_s") for ln in lines if ln["status"] in FINISHED)
                 if size is None:
                     continue
                 if s is not None:

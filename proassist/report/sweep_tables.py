@@ -85,7 +85,7 @@ def markdown(cells: list, prov, report_command: str, written: str, figures: list
     if failures:
         out += ["", "## Runs that did not finish", "", "| problem | α | seed | status | reason |", "|---|---|---|---|---|"]
         out += [f"| {md_cell(ln['problem'])} | {float(ln['alpha']):g} | {ln['seed']} | {md_cell(ln['status'])} | "
-                f"{md_cell(ln['reason'])} |" for ln in failures]
+                f"{md_cell(ln.get('reason', ''))} |" for ln in failures]
     if figures:
         out += ["", "## Figures", ""]
         out += [f"![{title}]({stem}.svg)  \n{title} ([PNG]({stem}.png), [SVG]({stem}.svg))\n"
