@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import collections
+import importlib
 import json
 import math
 import os
@@ -552,6 +553,11 @@ def fuzz(seed: int, runs: int, minutes: float, limit_s: float, memory_gib: float
     from proassist.cli import main as cli
     for name in cli.list_commands(None):  # imported once here, not in every child
         cli.get_command(None, name)
+    for module in ("matplotlib.figure", "matplotlib.backends.backend_svg", "matplotlib.backends.backend_agg"):
+        try:  # what report imports when it draws (seconds in each child otherwise)
+            importlib.import_module(module)
+        except ImportError:
+            pass
     t0 = time.monotonic()
     try:
         base = Base(root, bench, limit_s, memory_gib)
