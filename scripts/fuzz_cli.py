@@ -23,7 +23,7 @@ work, not an interpreter's start) and runs the CLI's own entry point in the chil
 with stdout and stderr sent to files, its own TMPDIR and its own process group.
 
     python scripts/fuzz_cli.py --seed 1 --runs 300 --minutes 2      # the CI's run
-    python scripts/fuzz_cli.py --seed 2026 --runs 5000 --minutes 25 --keep fails/
+    python scripts/fuzz_cli.py --seed 2026 --runs 5000 --minutes 25 --limit-s 1 --keep fails/
 
 Prints a summary (``--json``: as JSON) and exits 1 when any run failed.
 """

@@ -337,3 +337,24 @@ def test_report_takes_lines_without_the_optional_fields(tmp_path, results_file):
     r = run("report", path, "--out", tmp_path / "rep")
     assert r.exit_code == exits.OK, r.stderr
     assert (tmp_path / "rep" / "report.md").read_text().count("| error |") == 1
+
+
+def test_a_signal_as_the_command_ends_is_an_interrupted_exit_not_a_traceback(monkeypatch):
+    """Found by scripts/fuzz_cli.py: a HUP that arrived while the command's signal
+    handlers were being put back (the run over) escaped as a traceback."""
+    import contextlib
+    import signal
+
+    from proassist import signals
+
+    @contextlib.contextmanager
+    def rings_at_the_end():
+        try:
+            yield
+        finally:
+            raise signals.Terminated(signal.SIGHUP)
+
+    monkeypatch.setattr(signals, "handled", rings_at_the_end)
+    r = run("solve", "--help", "--json")
+    assert r.exit_code == exits.HANGUP and r.stderr.endswith("interrupted (SIGHUP)\n")
+    assert strict(r.stdout.splitlines()[-1]) == {"status": "interrupted", "reason": "interrupted (SIGHUP)"}

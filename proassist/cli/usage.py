@@ -23,17 +23,20 @@ class JsonUsageErrors(click.Group):
         argv = list(sys.argv[1:] if args is None else args)
         as_json = "--json" in argv
         Answer.printed = False
-        with signals.handled():  # from the start: a signal while click reads the options ends the same way
-            try:
-                code = super().main(argv, prog_name, complete_var, standalone_mode=False, **extra)
-            except click.ClickException as exc:
-                exc.show()
-                _end(exc.exit_code, "error", exc.format_message(), as_json, shown=True)
-            except click.Abort as exc:  # click's form of a KeyboardInterrupt (and of EOF at a prompt)
-                cause = exc.__cause__ or exc.__context__
-                if isinstance(cause, KeyboardInterrupt):
-                    _end(signals.exit_code(cause), "interrupted", f"interrupted ({cause or 'SIGINT'})", as_json)
-                _end(1, "error", "aborted", as_json)
+        try:
+            with signals.handled():  # from the start: a signal while click reads the options ends the same way
+                try:
+                    code = super().main(argv, prog_name, complete_var, standalone_mode=False, **extra)
+                except click.ClickException as exc:
+                    exc.show()
+                    _end(exc.exit_code, "error", exc.format_message(), as_json, shown=True)
+                except click.Abort as exc:  # click's form of a KeyboardInterrupt (and of EOF at a prompt)
+                    cause = exc.__cause__ or exc.__context__
+                    if isinstance(cause, KeyboardInterrupt):
+                        _end(signals.exit_code(cause), "interrupted", f"interrupted ({cause or 'SIGINT'})", as_json)
+                    _end(1, "error", "aborted", as_json)
+        except KeyboardInterrupt as exc:  # a signal as the command ended, its handlers not yet restored
+            _end(signals.exit_code(exc), "interrupted", f"interrupted ({exc or 'SIGINT'})", as_json)
         sys.exit(code if isinstance(code, int) else exits.OK)
 
 

@@ -1,5 +1,5 @@
 """The record of a solve run that ended without an answer: every key of
-``solve --json`` (macopp-format.md), empty, with the status and the reason.
+``solve --json`` (docs/format.md), empty, with the status and the reason.
 ``solve --json`` prints it on a limit; a batch writes it for a run that failed."""
 
 from __future__ import annotations
