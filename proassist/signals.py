@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import signal
+import tempfile
 import threading
 
 HANDLED = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
@@ -32,6 +33,8 @@ def handled():
     if threading.current_thread() is not threading.main_thread():
         yield
         return
+    with _blocked():  # tempfile's first use probes its folder with a file it then removes: not to be cut short
+        tempfile.gettempdir()
     state = {"raised": False}
 
     def on_signal(signum, frame):
@@ -48,6 +51,16 @@ def handled():
     finally:
         for s, handler in previous.items():
             signal.signal(s, handler)
+
+
+@contextlib.contextmanager
+def _blocked():
+    """The handled signals held back for the ``with`` block (delivered after it)."""
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, HANDLED)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 def exit_code(exc: KeyboardInterrupt) -> int:

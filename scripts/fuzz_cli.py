@@ -14,7 +14,7 @@ the command:
   (a signal sent must give 128 + its number, unless the run ended before it);
 - does not exit within ``--hang-s`` seconds (it is then killed);
 - was given ``--json`` and did not print exactly one strict JSON object (with a
-  "status" on every exit but 0 and 1);
+  "status" on every exit but 0 and 1, and 3 with a record whose "valid" is null);
 - leaves a process of its group running, or a file in its temporary folder.
 
 Runs are deterministic in the seed: run i's input depends on (seed, i) only. The
@@ -528,7 +528,8 @@ def failures_of(case: dict, r: dict) -> list:
             rec = json.loads(r["stdout"], parse_constant=_no_constant)
             if not isinstance(rec, dict):
                 bad.append("--json: not an object")
-            elif r["exit"] not in (exits.OK, exits.UNSOLVABLE) and "status" not in rec:
+            elif r["exit"] not in (exits.OK, exits.UNSOLVABLE) and "status" not in rec and not (
+                    r["exit"] == exits.LIMIT and rec.get("valid", False) is None):  # evaluate's record, unchecked
                 bad.append(f"--json: no status on exit {r['exit']}")
         except ValueError as exc:
             bad.append(f"--json: not strict JSON ({exc})")

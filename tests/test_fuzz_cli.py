@@ -94,6 +94,8 @@ def test_a_run_that_holds_is_not_a_failure():
     assert fuzz_cli.failures_of(term, ended(130, "", "x")) == ["exit 130 without its signal"]
     assert fuzz_cli.failures_of({"json": True}, ended(2, '{"status": "error", "reason": "x"}', "p.pddl:1:2: x")) == []
     assert fuzz_cli.failures_of({"json": False}, ended(3, "", "limit: x")) == []
+    unchecked = '{"valid": null, "validation": "not finished within ..."}'  # evaluate's record has no status
+    assert fuzz_cli.failures_of({"json": True}, ended(3, unchecked, "")) == []
 
 
 def test_the_child_reports_a_hang_and_a_crash(tmp_path, monkeypatch):

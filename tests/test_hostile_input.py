@@ -358,3 +358,16 @@ def test_a_signal_as_the_command_ends_is_an_interrupted_exit_not_a_traceback(mon
     r = run("solve", "--help", "--json")
     assert r.exit_code == exits.HANGUP and r.stderr.endswith("interrupted (SIGHUP)\n")
     assert strict(r.stdout.splitlines()[-1]) == {"status": "interrupted", "reason": "interrupted (SIGHUP)"}
+
+
+def test_signal_handling_resolves_the_temporary_folder_first(monkeypatch):
+    """Found by scripts/fuzz_cli.py: a TERM to a batch run just as tempfile probed its
+    folder (a file it creates and removes) left that file behind. The probe now runs
+    once, with the signals held back, before they raise."""
+    import tempfile
+
+    from proassist import signals
+
+    monkeypatch.setattr(tempfile, "tempdir", None)
+    with signals.handled():
+        assert tempfile.tempdir is not None
