@@ -173,6 +173,9 @@ def test_memory_error_outside_a_search_exit_3(monkeypatch):
     monkeypatch.setattr("proassist.runs.memory_limit.cap_memory", lambda gib: True)  # not pytest's own
     r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl")
     assert r.exit_code == 3 and "out of memory" in r.stderr and "Traceback" not in r.stderr
+    r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", "--json")  # issue 23, D8: JSON here too
+    assert r.exit_code == 3
+    assert json.loads(r.stdout) == {"status": "limit", "reason": r.stderr.strip().removeprefix("limit: ")}
 
 
 @needs_shared

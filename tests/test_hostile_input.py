@@ -117,18 +117,6 @@ def test_solve_json_on_a_limit_is_an_object_with_the_reason():
     assert rec["robot_plan"] == [] and rec["valid"] is False  # every key of the record, empty
 
 
-@needs_shared
-def test_out_of_memory_outside_a_search_prints_json_too(monkeypatch):
-    def exhausted(*args, **kwargs):
-        raise MemoryError
-
-    monkeypatch.setattr("proassist.api.run_conformant", exhausted)
-    monkeypatch.setattr("proassist.runs.memory_limit.cap_memory", lambda gib: True)  # not pytest's own
-    r = run("conformant", BOMB / "domain.pddl", BOMB / "problem.pddl", "--json")
-    assert r.exit_code == exits.LIMIT
-    assert strict(r.stdout) == {"status": "limit", "reason": r.stderr.strip().removeprefix("limit: ")}
-
-
 def test_bad_input_under_json_is_a_json_object(write):
     r = run("solve", write("p.pddl", "(define (problem"), "--json",
             "--robot-domain", USAR / "robot-domain.pddl", "--human-domain", USAR / "human-domain.pddl")
