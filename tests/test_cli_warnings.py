@@ -62,7 +62,9 @@ class TestConformantCommands:
     def test_strict_is_bad_input_at_the_position(self, corridors):
         for args in (("conformant", *corridors, "--json"), ("conformant", *corridors, "--cff-output")):
             r = run(*args, "--strict")
-            assert r.stdout == ""
+            # --json: the error as its one JSON object (issue 23); Conformant-FF's format: nothing on stdout
+            assert r.stdout == ("" if "--cff-output" in args else
+                                json.dumps({"status": "error", "reason": r.stderr.strip()}) + "\n")
             assert f"{corridors[0]}:6:40: type mismatch: '?from' is of type room but argument ?l1 of 'neq' " \
                    "needs location" in r.stderr and "Traceback" not in r.stderr
             assert r.exit_code == (exits.BAD_INPUT if "--json" in args else 1)  # Conformant-FF's syntax error
@@ -111,7 +113,8 @@ class TestMacoppCommands:
 
     def test_solve_strict(self, lenient_toy):
         r = run("solve", lenient_toy, "--json", "--strict")
-        assert r.exit_code == exits.BAD_INPUT and r.stdout == ""
+        assert r.exit_code == exits.BAD_INPUT
+        assert json.loads(r.stdout) == {"status": "error", "reason": r.stderr.strip()}  # issue 23: JSON on every exit
         assert "human-domain.pddl:6:66: type mismatch" in r.stderr
 
     def test_solve_without_domain_section_is_filed_under_hs_domain(self, tmp_path):
