@@ -178,4 +178,5 @@ def test_a_broken_binary_or_none_is_a_clear_error(compat, tmp_path, monkeypatch)
     assert r.exit_code == exits.BAD_INPUT and "--planner cff" in r.stderr
     garbage = printing(tmp_path, "%% not a planner %%\n")
     r = run("solve", TOY, "--planner", "cff", "--cff", garbage)
-    assert r.exit_code == exits.LIMIT and "unrecognised output" in r.stderr  # H's problem got no answer
+    # H's problem got no answer: the planner failed (exit 7 since issue 23, D15; it was a "limit")
+    assert r.exit_code == exits.PLANNER_FAILED and "unrecognised output" in r.stderr

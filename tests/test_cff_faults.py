@@ -24,6 +24,7 @@ from proassist.ground.macopp import ground_macopp
 from proassist.pddl import parse_domain, parse_problem
 from proassist.pddl.loader import ConformantModel, load_conformant, load_macopp
 from proassist.planners import EXCEEDS_PLANNER, FAILED, SOLVED, Limits, make_planner
+from proassist.planners.base import INF
 from proassist.planners.cff.dialect import QueryWriter, init_order
 from proassist.planners.cff.recipe import LIMITS_SUFFIX, RELEASE_LIMITS
 from proassist.runs.solve import human_model
@@ -66,7 +67,7 @@ def test_a_disjunctive_goal_is_compiled_and_the_goal_action_cut_from_the_plan(tm
     assert r.status == SOLVED, r.message
     assert r.plan and not any("pa-" in a for a in r.plan)
     assert r.cost == len(r.plan)  # unit costs: the goal action's step is not H's
-    verdict = JointValidator(m).validate([], list(r.plan), None, 15)  # the independent validator, on B0
+    verdict = JointValidator(m).validate([], list(r.plan), INF, 15)  # the independent validator, on B0 (no bound)
     assert not [x for x in verdict.problems if x.startswith(("(2)", "(3)"))], verdict.problems  # (1): R's goal
     assert verdict.human_cost == r.cost >= optimum
 
