@@ -7,6 +7,7 @@ import importlib
 import click
 
 from .. import __version__
+from .usage import JsonUsageErrors
 
 # name -> (module, function): a command's module is imported only when it runs, so
 # `proassist solve` does not pay for batch's executors or report's figures
@@ -22,7 +23,7 @@ COMMANDS = {
 }
 
 
-class LazyGroup(click.Group):
+class LazyGroup(JsonUsageErrors):
     def list_commands(self, ctx) -> list:
         return list(COMMANDS) + sorted(set(self.commands) - set(COMMANDS))
 
@@ -42,5 +43,7 @@ def main():
 
     Exit codes: 0 success, 1 unsolvable / invalid plan, 2 bad input,
     3 limit reached, 4 no assistive plan, 5 failed runs (batch), 6 past the
-    planner's fixed limits (Conformant-FF), 70 internal error, 130 interrupted.
+    planner's fixed limits (Conformant-FF), 7 H's planner failed, 70 internal
+    error, 74 an output could not be written, 129 hangup (SIGHUP), 130
+    interrupted (SIGINT), 143 terminated (SIGTERM).
     """

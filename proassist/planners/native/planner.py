@@ -123,6 +123,16 @@ class NativePlanner(ConformantPlanner):
         timeout = (self.limits.time_s or NO_LIMIT_S) * 1.1 + GRACE_S
         return text, timeout
 
+    def _ask(self, queries: list) -> list:
+        """The pool's replies; a query whose worker died is asked once more, on the
+        restarted worker: a crash that does not repeat was not the query's to answer
+        for (and the answer is the same either way)."""
+        replies = self.pool.run(queries)
+        again = [i for i, r in enumerate(replies) if isinstance(r, WorkerError)]
+        for i, reply in zip(again, self.pool.run([queries[i] for i in again]) if again else ()):
+            replies[i] = reply if not isinstance(reply, WorkerError) else WorkerError(f"{reply}, on a retry too")
+        return replies
+
     def _answer(self, reply) -> PlanResult:
         if isinstance(reply, WorkerTimeout):
             return PlanResult(LIMIT, message="time limit (worker did not stop; restarted)")
@@ -131,16 +141,16 @@ class NativePlanner(ConformantPlanner):
         return parse_result(reply, self._names)
 
     def _solve(self, belief: frozenset) -> PlanResult:
-        return self._answer(self.pool.run([self._query(states_body(belief))])[0])
+        return self._answer(self._ask([self._query(states_body(belief))])[0])
 
     def _solve_batch(self, beliefs: list) -> list:
         """In parallel over the pool."""
-        return [self._answer(r) for r in self.pool.run([self._query(states_body(b)) for b in beliefs])]
+        return [self._answer(r) for r in self._ask([self._query(states_body(b)) for b in beliefs])]
 
     def solve_init(self, init: InitialBelief) -> PlanResult:
         """Plan from the initial belief given as independent components; never listed here."""
         base, choices = self.project_components(init)
-        result = self._answer(self.pool.run([self._query(product_body(base, choices))])[0])
+        result = self._answer(self._ask([self._query(product_body(base, choices))])[0])
         result.stats.setdefault("belief_size", init.size)
         return result
 
