@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import os
+import pathlib
 import shutil
 import subprocess
 
@@ -194,7 +195,9 @@ def test_a_bad_limit_is_bad_input(tmp_path):
 
 def test_the_standalone_script_is_the_same_recipe(tmp_path, tools, home):
     script = REPO / "third_party" / "cff" / "build_cff.py"
-    assert os.path.realpath(script) == os.path.realpath(recipe.__file__)
+    # the same file (a link into the package), which an installed copy matches byte for byte
+    assert script.resolve() == (REPO / "proassist" / "planners" / "cff" / "recipe.py").resolve()
+    assert script.resolve().read_bytes() == pathlib.Path(recipe.__file__).read_bytes()
     env = dict(os.environ, PYTHONPATH="")  # runs without proassist importable
     res = subprocess.run([shutil.which("python3") or "python3", script, tarball(tmp_path)], capture_output=True,
                          text=True, timeout=300, env=env)
