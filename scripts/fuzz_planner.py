@@ -61,7 +61,9 @@ def sources(bench_names=None, macopp=None) -> list:
     from proassist.planners.native.taskfile import task_lines
 
     out = []
-    if bench_names is None:
+    if BENCH is None:  # a checkout without the benchmark data: the bundled problems only
+        bench_names = []
+    elif bench_names is None:
         bench_names = ["bt/bomb_b5-t1", "bt/bomb_b10-t5", "blocksworld/ipc06-blocksnormal_p01", "coins/coins_p-01",
                        "comm/comm_c-01", "cube/cube_d3-g2", "dispose/dispose-02-01", "emptyroom/emptyroom_d4-g2",
                        "logistics/logistics_p-p2-2-2", "ring/ring2_r2", "safe/safe_safe-5", "uts/uts_k-01"]

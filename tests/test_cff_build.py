@@ -66,6 +66,15 @@ def test_the_stand_in_has_the_releases_two_toolchain_problems(tmp_path, tools):
     assert make_ff(raw, "CFLAGS=-O2 -ansi -fcommon -w").returncode == 0  # both fixes: it builds
 
 
+BOMB_DOMAIN = """(define (domain bomb) (:requirements :strips :typing :conditional-effects)
+  (:types package) (:predicates (armed ?p - package) (clogged))
+  (:action dunk :parameters (?p - package) :precondition (not (clogged))
+    :effect (and (clogged) (when (armed ?p) (not (armed ?p)))))
+  (:action flush :parameters () :effect (not (clogged))))"""
+BOMB_PROBLEM = """(define (problem bomb-2) (:domain bomb) (:objects p1 p2 - package)
+  (:init (oneof (armed p1) (armed p2))) (:goal (and (not (armed p1)) (not (armed p2)))))"""
+
+
 def test_build_fixes_raises_installs_and_the_backend_finds_it(tmp_path, tools, home):
     source = tarball(tmp_path)
     r = run("cff", "build", source)
@@ -78,8 +87,9 @@ def test_build_fixes_raises_installs_and_the_backend_finds_it(tmp_path, tools, h
     assert record["limits"] == recipe.LIMITS and record["source_sha256"] and "-fcommon" in record["cflags"]
     assert recipe.read_limits(str(installed)) == recipe.LIMITS
     assert cff_binary(None) == str(installed)  # no --cff, no $PROASSIST_CFF
-    bomb = BENCH / "bt" / "bomb_b5-t1"
-    r = run("conformant", bomb / "domain.pddl", bomb / "problem.pddl", "--planner", "cff", "--json")
+    (tmp_path / "d.pddl").write_text(BOMB_DOMAIN)  # the bundled data only: this runs on any clone
+    (tmp_path / "p.pddl").write_text(BOMB_PROBLEM)
+    r = run("conformant", tmp_path / "d.pddl", tmp_path / "p.pddl", "--planner", "cff", "--json")
     assert "cff" == json.loads(r.stdout)["planner"]  # ran it (the stand-in's plan is not bomb's: failed)
     assert "START" in json.loads(r.stdout)["message"]
 

@@ -13,7 +13,7 @@ import subprocess
 import pytest
 from cff_fakes import capturing, compat_wrapper, fake_binary, init_entries, plan_output, printing, strict_cff
 from click.testing import CliRunner
-from conftest import BENCH, REPO
+from conftest import BENCH, REPO, needs_shared
 
 from proassist.belief.encode import write_conformant
 from proassist.belief.initial import InitialBelief
@@ -97,6 +97,7 @@ def test_the_goal_action_is_applied_once_and_its_names_are_fresh():
 
 
 # ------------------------------------------------------------ 2. the order of oneof members
+@needs_shared
 def test_a_problem_files_own_init_reaches_cff_as_written(tmp_path):
     """uts_l-05: the oneof's members were sorted by name (n1 n10 n2 ...), which made
     the real binary's plan 45 steps instead of 29."""
@@ -148,6 +149,7 @@ def test_beliefs_the_search_builds_follow_the_users_order(tmp_path):
 
 
 # ------------------------------------------------------------ 3. past Conformant-FF's limits
+@needs_shared
 def test_a_files_compact_init_is_passed_through(tmp_path):
     """ipc08-blocks-5: its B0 (1,674 states, no product) was re-encoded into 2.9 MB of
     world atoms, past the parse stack; the file's own init is what the binary reads."""
@@ -164,6 +166,7 @@ def test_a_files_compact_init_is_passed_through(tmp_path):
     assert rec["status"] == native["status"]  # the compatible mode plans with the native planner
 
 
+@needs_shared
 def test_an_init_in_the_ipc_format_is_passed_through_too(tmp_path):
     d = BENCH / "blocksworld" / "ipc06-blocksnormal_p02"
     capture = tmp_path / "sent"
@@ -177,6 +180,8 @@ def test_an_init_in_the_ipc_format_is_passed_through_too(tmp_path):
 
 @pytest.fixture(scope="module")
 def blocks():
+    if BENCH is None:
+        pytest.skip(needs_shared.kwargs["reason"])
     d = BENCH / "blocksworld" / "ipc08-blocks-5"
     model = load_conformant(str(d / "domain.pddl"), str(d / "problem.pddl"))
     ct = ground_conformant(model)
@@ -223,6 +228,7 @@ def test_known_limits_refuse_a_query_before_running(blocks, tmp_path):
         assert runs.read_text().count("run") == 1
 
 
+@needs_shared
 def test_exceeds_planner_on_the_command_line_is_exit_6_not_a_limit(tmp_path):
     binary = printing(tmp_path, "\ntoo many predicates!\n\n", code=1)
     d = BENCH / "bt" / "bomb_b5-t1"

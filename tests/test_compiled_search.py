@@ -136,8 +136,8 @@ def test_same_tree_with_belief_variants_and_observations(rumor, robot_goal):
 
 
 def test_random_numbers_are_pythons():
-    # seeds past 32 bits take several words of the key, as CPython's seeding does
-    for seed in (0, 1, 2**32 + 5):
+    # the largest seed the options take (2^31 - 1) too
+    for seed in (0, 1, 2**31 - 1):
         with SolveSession(str(USAR / "p01.pddl")) as s:
             same_tree(s, SearchParams(iterations=300, seed=seed, guided=False))
 

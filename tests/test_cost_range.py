@@ -54,7 +54,7 @@ def test_a_literal_cost_out_of_range_is_a_located_input_error(tmp_path, amount, 
     r, d, _ = conformant(tmp_path, a=amount)
     assert r.exit_code == 2, r.output
     assert r.stderr.startswith(f"{d}:5:{COL_A}: ") and message in r.stderr, r.stderr
-    assert r.stdout == ""
+    assert json.loads(r.stdout) == {"status": "error", "reason": r.stderr.strip()}  # --json: one object
 
 
 @pytest.mark.parametrize("price, message", [
@@ -117,4 +117,5 @@ def test_the_cli_in_its_own_process_exits_2_not_70(tmp_path):
     p.write_text(PROBLEM.replace("{price}", "1"))
     r = subprocess.run([sys.executable, "-m", "proassist", "conformant", str(d), str(p), "--json"],
                        capture_output=True, text=True, timeout=60)
-    assert r.returncode == 2 and r.stdout == "" and f"{d}:5:{COL_A}: " in r.stderr, r.stderr
+    assert r.returncode == 2 and f"{d}:5:{COL_A}: " in r.stderr, r.stderr
+    assert json.loads(r.stdout)["status"] == "error"

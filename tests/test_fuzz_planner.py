@@ -22,7 +22,10 @@ BENCH_SOURCES = ["bt/bomb_b5-t1", "cube/cube_d3-g2", "emptyroom/emptyroom_d4-g2"
 
 @pytest.fixture(scope="module")
 def sources():
-    return fuzz_planner.sources(BENCH_SOURCES, [REPO / "tests" / "data" / "macopp-toy" / "problem.pddl"])
+    # without the benchmark data, bundled MA-COPP problems stand in for the bench ones
+    bundled = [REPO / "tests" / "data" / "macopp-toy" / "problem.pddl", REPO / "pddl" / "usar" / "p01.pddl",
+               REPO / "pddl" / "driverlog" / "p01.pddl", REPO / "pddl" / "usar" / "running-example.pddl"]
+    return fuzz_planner.sources(BENCH_SOURCES, bundled)
 
 
 def test_two_hundred_mutated_inputs_are_all_answered_or_refused_cleanly(sources, tmp_path):

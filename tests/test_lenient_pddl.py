@@ -10,7 +10,7 @@ from __future__ import annotations
 import random
 
 import pytest
-from conftest import BENCH
+from conftest import BENCH, needs_shared
 from helpers import bench_instances, bfs_length, cff_files, instance_id, ipc_files
 from test_grounding import compare_walks
 
@@ -260,6 +260,7 @@ class TestArgumentTypes:
         statics = set(ct.task.static_facts)
         assert b0 == {s - statics for s in enumerate_init(lifted, m.problem.init)} and len(b0) == 6
 
+    @needs_shared
     @pytest.mark.parametrize("dialect", ["cff", "ipc"])
     def test_a_bench_domain_redeclared_with_a_sibling_type_grounds_the_same(self, dialect):
         """coins declares (dec_f ?f ?g - floor); declared over pos (a sibling) every use
