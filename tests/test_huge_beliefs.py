@@ -137,7 +137,9 @@ def test_a_limit_reached_on_a_huge_belief_is_the_users_time_limit(tmp_path):
     assert r.exit_code == 3, r.output
     rec = json.loads(r.stdout)
     assert rec["status"] == "limit" and rec["message"] == "time limit", rec
-    assert rec["stats"]["planner_time_s"] >= 3.9 and wall < 4 * 1.1 + 10
+    # the 4 s cover reading and grounding too (the run's limit), the planner gets the rest:
+    # most of it, not the second the check used to give up after
+    assert rec["stats"]["planner_time_s"] >= 3.0 and wall < 4 * 1.1 + 10
 
 
 class Split(NativePlanner):
