@@ -63,6 +63,37 @@ def _blocked():
         signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
+@contextlib.contextmanager
+def starting_child(first=None):
+    """For the block that starts a child process: yields the ``preexec_fn`` to give Popen.
+
+    In the parent the handled signals are held back until the block has recorded the
+    new process, so a signal neither lands inside the interpreter's at-fork hooks
+    (where Python prints the exception and drops it, and the run carries on as if
+    never signalled) nor between the fork and the assignment (a child nobody would
+    stop). In the child, ``first`` runs (if given), then the signals are made default
+    again and the mask put back, since a blocked mask survives exec and a worker with
+    TERM blocked would outlive its pool. Off the main thread, where no handler runs,
+    only ``first`` is yielded."""
+    if threading.current_thread() is not threading.main_thread():
+        yield first
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, HANDLED)
+
+    def in_child():
+        if first is not None:
+            first()
+        for s in HANDLED:
+            if signal.getsignal(s) is not signal.SIG_IGN:  # a nohup'd command's children stay immune too
+                signal.signal(s, signal.SIG_DFL)
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+    try:
+        yield in_child
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
 def exit_code(exc: KeyboardInterrupt) -> int:
     """128 + the signal's number: 130 for INT (and a plain KeyboardInterrupt), 143 for TERM, 129 for HUP."""
     return 128 + getattr(exc, "signum", signal.SIGINT)

@@ -42,9 +42,10 @@ def run_isolated(spec: dict, time_limit: float | None = None, stop: threading.Ev
     t0 = time.monotonic()
     spec = {**spec, "run_time_limit": time_limit}
     try:
-        proc = subprocess.Popen([sys.executable, "-m", "proassist.experiments.isolated"], stdin=subprocess.PIPE,
-                                stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                env={**os.environ, "PYTHONHASHSEED": HASH_SEED, PARENT_VAR: str(os.getpid())})
+        with signals.starting_child() as in_child:
+            proc = subprocess.Popen([sys.executable, "-m", "proassist.experiments.isolated"], stdin=subprocess.PIPE,
+                                    stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=in_child,
+                                    env={**os.environ, "PYTHONHASHSEED": HASH_SEED, PARENT_VAR: str(os.getpid())})
     except OSError as exc:  # e.g. too many processes: this run fails, the batch goes on
         return as_line(failure("error", f"could not start the run's process: {exc}"), spec, t0)
     pending_input = json.dumps(spec).encode()

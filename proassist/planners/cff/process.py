@@ -13,6 +13,8 @@ import subprocess
 import time
 from dataclasses import dataclass
 
+from ... import signals
+
 DRAIN_S = 5.0  # after a kill, how long to wait for the pipes to close
 
 
@@ -30,8 +32,10 @@ def run_limited(argv: list, cwd: str, time_s: float | None) -> ProcessRun:
     Its temporary files go to ``cwd`` too (TMPDIR), so a killed run leaves none behind
     once the caller removes ``cwd``."""
     t0 = time.monotonic()
-    proc = subprocess.Popen(argv, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, start_new_session=True, env=dict(os.environ, TMPDIR=cwd))
+    with signals.starting_child() as in_child:
+        proc = subprocess.Popen(argv, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, start_new_session=True, env=dict(os.environ, TMPDIR=cwd),
+                                preexec_fn=in_child)
     killed = False
     try:
         out, err = proc.communicate(timeout=time_s if time_s else None)

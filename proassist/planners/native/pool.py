@@ -17,6 +17,8 @@ import subprocess
 import sys
 import time
 
+from ... import signals
+
 READY_TIMEOUT_S = 30.0
 
 
@@ -62,11 +64,16 @@ class Worker:
         self.stop()
         self.restarts += 1
         self._buf = b""
-        self.proc = subprocess.Popen(
-            [self.binary, self.task_path], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-            stderr=subprocess.DEVNULL, bufsize=0, preexec_fn=die_with_parent,
-        )
-        line = self.read_line(time.monotonic() + READY_TIMEOUT_S)
+        try:
+            with signals.starting_child(die_with_parent) as in_child:
+                self.proc = subprocess.Popen(
+                    [self.binary, self.task_path], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                    stderr=subprocess.DEVNULL, bufsize=0, preexec_fn=in_child,
+                )
+            line = self.read_line(time.monotonic() + READY_TIMEOUT_S)
+        except BaseException:  # a signal as it starts: the caller never gets this worker to stop
+            self.stop()
+            raise
         if not line.startswith("ready "):
             self.stop()
             raise WorkerError(f"planner did not start: {line}")
@@ -131,7 +138,13 @@ class Pool:
     """N workers for one task; ``run`` answers a batch of queries in parallel."""
 
     def __init__(self, binary: str, task_path: str, size: int):
-        self.workers = [Worker(binary, task_path) for _ in range(max(1, size))]
+        self.workers: list = []
+        try:
+            for _ in range(max(1, size)):
+                self.workers.append(Worker(binary, task_path))
+        except BaseException:  # stop the ones already started: the caller gets no pool to close
+            self.close()
+            raise
 
     def run(self, queries: list) -> list:
         """queries: [(text, timeout_s)] -> per query, the result line or a WorkerError/WorkerTimeout."""
