@@ -7,7 +7,12 @@ process of its own (not timed; its verdict is a column). A table per instance
 and a summary side by side with cff-reference.csv. Prints tables, asserts nothing.
 
     python scripts/bench_conformant.py [--time-limit 60] [--modes satisficing,optimal]
-        [--only DOMAIN|INSTANCE[,...]] [--csv OUT.csv]
+        [--only DOMAIN|INSTANCE[,...]] [--csv OUT.csv] [--vs CHECKOUT]
+
+--vs CHECKOUT runs every instance a second time, right after this checkout's run, with
+CHECKOUT's own script and installation (CHECKOUT/.venv), and adds the ratios this/that
+of the whole process and of the planner's own seconds: a slowdown check side by side in
+one run, so the machine's drift affects both alike.
 """
 
 from __future__ import annotations
@@ -76,12 +81,15 @@ def validate(inst: pathlib.Path, plan: list, max_belief: int, timeout: float) ->
     return {0: "valid", 1: "INVALID", 2: "too-large"}.get(rc, f"rc={rc}")
 
 
-def run_one(inst: pathlib.Path, mode: str, time_limit: float, max_belief: int, check: bool = True) -> dict:
-    cmd = [sys.executable, __file__, "--drive", mode, str(time_limit),
-           str(inst / "domain.pddl"), str(inst / "problem.pddl")]
+def run_one(inst: pathlib.Path, mode: str, time_limit: float, max_belief: int, check: bool = True,
+            driver: tuple = (sys.executable, __file__)) -> dict:
+    cmd = [*driver, "--drive", mode, str(time_limit), str(inst / "domain.pddl"), str(inst / "problem.pddl")]
+    env = None
+    if driver[1] != __file__:  # another checkout's: its own installation, not a PYTHONPATH meant for this one
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
     t0 = time.perf_counter()
     try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=time_limit * 2 + 30)
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=time_limit * 2 + 30, env=env)
     except subprocess.TimeoutExpired:
         return {"status": "timeout", "wall_s": time.perf_counter() - t0}
     wall = time.perf_counter() - t0
@@ -118,7 +126,14 @@ def main(argv=None) -> int:
     ap.add_argument("--hard", action="store_true",
                     help="only the instances Conformant-FF solves in >= 1 s (the timing target)")
     ap.add_argument("--no-validate", action="store_true", help="skip the validator (timing reruns)")
+    ap.add_argument("--vs", metavar="CHECKOUT", help="also run each instance with CHECKOUT's script and .venv")
     args = ap.parse_args(argv)
+    baseline = None
+    if args.vs:
+        base = pathlib.Path(args.vs).resolve()
+        baseline = (str(base / ".venv" / "bin" / "python"), str(base / "scripts" / "bench_conformant.py"))
+        if not all(pathlib.Path(f).is_file() for f in baseline):
+            ap.error(f"--vs {args.vs}: expected a checkout with scripts/bench_conformant.py and its .venv")
     modes = args.modes.split(",")
     only = set(filter(None, args.only.split(",")))
     cff = load_cff()
@@ -127,6 +142,8 @@ def main(argv=None) -> int:
     hdr = f"{'domain':11} {'instance':26} {'belief':>9} | {'CFF':>10} {'len':>4} {'s':>7}"
     for m in modes:
         hdr += f" | {m[:5]:>10} {'len':>4} {'s':>7} {'plan_s':>7} {'validator':>9}"
+        if baseline:
+            hdr += f" | {'vs':>10} {'s':>7} {'plan_s':>7} {'s/vs':>5} {'plan/vs':>7}"
     print(hdr)
     for dom, inst in instances(only, args.hard):
         ref = cff.get((dom, inst.name), {})
@@ -142,18 +159,59 @@ def main(argv=None) -> int:
                         f"{m}_plan_s": plan_s, f"{m}_valid": rec.get("valid"), "belief": rec.get("belief_size", "")})
             ps = f"{plan_s:7.3f}" if isinstance(plan_s, float) else f"{'':7}"
             line += f" | {st:>10} {n!s:>4} {rec['wall_s']:7.3f} {ps} {str(rec.get('valid') or ''):>9}"
+            if baseline:
+                line += side_by_side(row, m, rec, run_one(inst, m, args.time_limit, args.max_belief, False, baseline))
         b = row.get("belief", "")
         bs = f"{b:.1e}" if isinstance(b, int) and b >= 10**6 else str(b)
         print(f"{dom:11} {inst.name:26} {bs:>9} | {row['cff_status']:>10} {row['cff_len']:>4} "
               f"{float(row['cff_s'] or 0):7.3f}{line}", flush=True)
         rows.append(row)
     summarize(rows, modes)
+    if baseline:
+        summarize_vs(rows, modes)
     if args.csv:
         with open(args.csv, "w", newline="") as fh:
             w = csv.DictWriter(fh, fieldnames=sorted({k for r in rows for k in r}))
             w.writeheader()
             w.writerows(rows)
     return 0
+
+
+def side_by_side(row: dict, mode: str, ours: dict, theirs: dict) -> str:
+    """The baseline's columns of ``row`` and of the printed line, with the ratios ours/theirs."""
+    plan_s = (theirs.get("stats") or {}).get("planner_time_s")
+    ours_plan = (ours.get("stats") or {}).get("planner_time_s")
+    row.update({f"{mode}_vs_status": theirs.get("status"), f"{mode}_vs_s": round(theirs["wall_s"], 3),
+                f"{mode}_vs_plan_s": plan_s if plan_s is not None else ""})
+    ratio = ours["wall_s"] / theirs["wall_s"]
+    plan_ratio = ours_plan / plan_s if isinstance(ours_plan, float) and plan_s else None
+    row[f"{mode}_ratio"] = round(ratio, 3)
+    row[f"{mode}_plan_ratio"] = round(plan_ratio, 3) if plan_ratio is not None else ""
+    ps = f"{plan_s:7.3f}" if isinstance(plan_s, float) else f"{'':7}"
+    pr = f"{plan_ratio:7.2f}" if plan_ratio is not None else f"{'':7}"
+    return f" | {str(theirs.get('status')):>10} {theirs['wall_s']:7.3f} {ps} {ratio:5.2f} {pr}"
+
+
+# Below this many planner seconds a ratio of planner times is mostly the clock's noise.
+PLAN_RATIO_FLOOR_S = 0.05
+
+
+def summarize_vs(rows: list, modes: list) -> None:
+    for m in modes:
+        same = [r for r in rows if r.get(f"{m}_status") == r.get(f"{m}_vs_status")]
+        print(f"{m} vs the baseline: same status on {len(same)} of {len(rows)}"
+              f"{'' if len(same) == len(rows) else ' — differ: ' + str([r['instance'] for r in rows if r not in same])}")
+        ratios = [r[f"{m}_ratio"] for r in same]
+        if ratios:
+            print(f"  whole process ours/baseline: median {statistics.median(ratios):.3f}, "
+                  f"max {max(ratios):.3f}; above 1.10: {[r['instance'] for r in same if r[f'{m}_ratio'] > 1.10]}")
+        timed = [r for r in same if isinstance(r.get(f"{m}_vs_plan_s"), float)
+                 and r[f"{m}_vs_plan_s"] >= PLAN_RATIO_FLOOR_S and r.get(f"{m}_plan_ratio") != ""]
+        if timed:
+            pr = [r[f"{m}_plan_ratio"] for r in timed]
+            print(f"  planner seconds ours/baseline, on the {len(timed)} with >= {PLAN_RATIO_FLOOR_S} s: median "
+                  f"{statistics.median(pr):.3f}, max {max(pr):.3f}; above 1.10: "
+                  f"{[r['instance'] for r in timed if r[f'{m}_plan_ratio'] > 1.10]}")
 
 
 def compare(optimal_csv: str, reference_csv: str) -> None:
