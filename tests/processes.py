@@ -1,9 +1,10 @@
 """Live processes as /proc lists them, for tests that check what a command leaves
-running, and a wait for a condition."""
+running, a wait for a condition, and a child started as from a terminal."""
 
 from __future__ import annotations
 
 import os
+import signal
 import time
 
 PARENT, GROUP = 1, 2  # fields of /proc/PID/stat after the state: ppid, pgrp
@@ -32,3 +33,12 @@ def wait_for(predicate, timeout: float = 60.0):
             return value
         time.sleep(0.1)
     raise AssertionError("timed out waiting")
+
+
+def as_from_a_terminal():
+    """Popen's preexec_fn for a command a test sends signals: INT, HUP and TERM at their
+    defaults, as a terminal's foreground job has them. A test run in the background
+    (``pytest &`` in a script has INT ignored, ``nohup`` HUP) would hand its children the
+    ignored signals, and a command leaves a signal that was ignored when it started ignored."""
+    for s in (signal.SIGINT, signal.SIGHUP, signal.SIGTERM):
+        signal.signal(s, signal.SIG_DFL)

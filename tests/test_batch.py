@@ -14,7 +14,7 @@ import pytest
 from cff_fakes import compat_wrapper, fake_binary
 from click.testing import CliRunner
 from conftest import REPO
-from processes import PARENT, live, wait_for
+from processes import PARENT, as_from_a_terminal, live, wait_for
 from test_cli_solve import SOLVE_KEYS, TOY
 
 from proassist.cli import exits, main
@@ -43,7 +43,7 @@ def keys_of(path) -> list:
 
 def start(*args, cwd=None) -> subprocess.Popen:
     return subprocess.Popen([PROASSIST, "batch", *args], cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
+                            text=True, preexec_fn=as_from_a_terminal)
 
 
 def children(pid: int) -> list:

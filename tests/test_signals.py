@@ -15,7 +15,7 @@ import pytest
 from proassist.cli import exits
 
 from conftest import BENCH, needs_shared
-from processes import GROUP, live, wait_for
+from processes import GROUP, as_from_a_terminal, live, wait_for
 
 pytestmark = needs_shared
 
@@ -34,7 +34,8 @@ def test_a_signal_ends_conformant_its_workers_and_its_temporary_folders(tmp_path
     env = {**os.environ, "TMPDIR": str(tmp_path)}  # the run's temporary folders go here, and only its
     proc = subprocess.Popen([sys.executable, "-m", "proassist", "conformant", str(LONG / "domain.pddl"),
                              str(LONG / "problem.pddl"), "--time-limit", "120", "--workers", "2", "--json"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, start_new_session=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, start_new_session=True,
+                            preexec_fn=as_from_a_terminal)
     try:
         wait_for(lambda: len(group_members(proc.pid)) >= 3, timeout=60)  # the command and its two workers
         assert [p.name for p in tmp_path.iterdir() if p.name.startswith("proassist-native-")]
