@@ -12,13 +12,13 @@ import sys
 import textwrap
 
 import pytest
+from processes import as_from_a_terminal, signals_as_from_a_terminal
+from test_native_pool import task
 
 from proassist import signals
 from proassist.planners.cff.process import run_limited
 from proassist.planners.native.planner import planner_binary
 from proassist.planners.native.taskfile import write_task
-
-from test_native_pool import task
 
 # Sends HUP to itself from inside the first at-fork hook that runs in the parent after a
 # fork: the moment the fuzz's run 3540 was signalled. Prints what became of the signal.
@@ -61,7 +61,8 @@ def test_a_signal_during_a_workers_start_ends_the_run_and_leaves_no_worker(tmp_p
     path = tmp_path / "task.txt"
     write_task(task(), str(path))
     proc = subprocess.run([sys.executable, "-c", SIGNAL_IN_FORK_HOOK, planner_binary(), str(path)],
-                          capture_output=True, text=True, timeout=60, start_new_session=True)
+                          capture_output=True, text=True, timeout=60, start_new_session=True,
+                          preexec_fn=as_from_a_terminal)
     assert proc.returncode == 0, proc.stderr
     assert "Exception ignored" not in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
     # the pool's constructor was cut short, so the caller holds none, and its workers are gone
@@ -77,7 +78,7 @@ def test_children_start_with_the_handled_signals_unblocked_and_default(tmp_path)
     path = tmp_path / "task.txt"
     write_task(task(), str(path))
     handled = bits(*signals.HANDLED)
-    with signals.handled():
+    with signals_as_from_a_terminal(), signals.handled():
         assert status_masks(os.getpid())["SigCgt"] & handled == handled  # the parent does catch them
         worker = Worker(planner_binary(), str(path))
         try:
@@ -88,17 +89,15 @@ def test_children_start_with_the_handled_signals_unblocked_and_default(tmp_path)
         assert status_masks(os.getpid())["SigBlk"] & handled == 0
     assert masks["SigBlk"] & handled == 0 and masks["SigIgn"] & handled == 0
     # TERM reaches a process that did not install a handler: the default, end it
-    with signals.handled():
+    with signals_as_from_a_terminal(), signals.handled():
         run = run_limited(["sh", "-c", "kill -TERM $$; sleep 5"], str(tmp_path), 30)
     assert run.returncode == -signal.SIGTERM
 
 
 def test_a_signal_ignored_by_the_command_stays_ignored_in_its_children(tmp_path):
     """nohup: HUP ignored when the command started is ignored by its workers too."""
-    previous = signal.signal(signal.SIGHUP, signal.SIG_IGN)
-    try:
+    with signals_as_from_a_terminal():
+        signal.signal(signal.SIGHUP, signal.SIG_IGN)
         with signals.handled():
             run = run_limited(["sh", "-c", "kill -HUP $$; echo alive"], str(tmp_path), 30)
-    finally:
-        signal.signal(signal.SIGHUP, previous)
     assert run.returncode == 0 and run.stdout.strip() == "alive"
