@@ -55,10 +55,11 @@ def handled():
 
 @contextlib.contextmanager
 def _blocked():
-    """The handled signals held back for the ``with`` block (delivered after it)."""
+    """The handled signals held back for the ``with`` block (delivered after it); yields
+    the mask from before."""
     previous = signal.pthread_sigmask(signal.SIG_BLOCK, HANDLED)
     try:
-        yield
+        yield previous
     finally:
         signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
@@ -78,20 +79,17 @@ def starting_child(first=None):
     if threading.current_thread() is not threading.main_thread():
         yield first
         return
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, HANDLED)
+    with _blocked() as previous:
 
-    def in_child():
-        if first is not None:
-            first()
-        for s in HANDLED:
-            if signal.getsignal(s) is not signal.SIG_IGN:  # a nohup'd command's children stay immune too
-                signal.signal(s, signal.SIG_DFL)
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        def in_child():
+            if first is not None:
+                first()
+            for s in HANDLED:
+                if signal.getsignal(s) is not signal.SIG_IGN:  # a nohup'd command's children stay immune too
+                    signal.signal(s, signal.SIG_DFL)
+            signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
-    try:
         yield in_child
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 def exit_code(exc: KeyboardInterrupt) -> int:
