@@ -92,6 +92,12 @@ def starting_child(first=None):
         yield in_child
 
 
+def describe(exc: KeyboardInterrupt) -> str:
+    """What the command says on stderr: ``interrupted (SIGTERM)``; a plain
+    KeyboardInterrupt (Ctrl-C caught by Python's own handler) has no name of its own."""
+    return f"interrupted ({str(exc) or 'SIGINT'})"
+
+
 def exit_code(exc: KeyboardInterrupt) -> int:
     """128 + the signal's number: 130 for INT (and a plain KeyboardInterrupt), 143 for TERM, 129 for HUP."""
     return 128 + getattr(exc, "signum", signal.SIGINT)

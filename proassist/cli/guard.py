@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import functools
 import os
-import sys
 import traceback
 
 import click
@@ -18,7 +17,7 @@ from ..pddl.errors import InputError
 from ..planners.base import EXCEEDS_PLANNER, FAILED, LIMIT
 from ..runs.deadline import RunTimeLimit
 from . import exits
-from .output import Answer, emit_json_if_possible
+from .output import Answer, end
 
 
 def guarded(fn):
@@ -34,7 +33,7 @@ def guarded(fn):
             except InputError as exc:
                 _end(exits.BAD_INPUT, "error", str(exc), as_json, prefix=not _located(exc))
             except KeyboardInterrupt as exc:  # Ctrl-C, TERM, HUP (signals.py)
-                _end(signals.exit_code(exc), "interrupted", f"interrupted ({exc or 'SIGINT'})", as_json)
+                _end(signals.exit_code(exc), "interrupted", signals.describe(exc), as_json)
             except (RunTimeLimit, LimitReached) as exc:  # no answer within the limits (or from H's planner)
                 code, status = ENDS.get(getattr(exc, "status", LIMIT), (exits.LIMIT, "limit"))
                 _end(code, status, str(exc), as_json)
@@ -64,10 +63,7 @@ PREFIXES = {"error": "error: ", "failed": "error: ", EXCEEDS_PLANNER: "error: ",
 
 
 def _end(code: int, status: str, message: str, as_json: bool, prefix: bool = True):
-    click.echo((PREFIXES[status] if prefix else "") + message, err=True)
-    if as_json and not Answer.printed:
-        emit_json_if_possible({"status": status, "reason": message})
-    sys.exit(code)
+    end(code, status, message, as_json, shown=(PREFIXES[status] if prefix else "") + message)
 
 
 def _located(exc) -> bool:

@@ -42,6 +42,18 @@ def emit_json_if_possible(record: dict) -> None:
         pass
 
 
+def end(code: int, status: str, reason: str, as_json: bool, shown: str | None = None):
+    """Exit ``code`` without an answer: ``shown`` on stderr (the reason itself by
+    default; "" when it is printed already) and, under ``--json``, unless the answer
+    is out already, ``{"status": status, "reason": reason}`` on stdout."""
+    text = reason if shown is None else shown
+    if text:
+        click.echo(text, err=True)
+    if as_json and not Answer.printed:
+        emit_json_if_possible({"status": status, "reason": reason})
+    sys.exit(code)
+
+
 def _silence_stdout() -> None:
     """Point stdout at /dev/null so that the interpreter's flush at exit, which would
     fail the same way, adds no second error."""

@@ -8,7 +8,7 @@ import click
 
 from .. import signals
 from . import exits
-from .output import Answer, emit_json_if_possible
+from .output import Answer, end
 
 
 class JsonUsageErrors(click.Group):
@@ -29,20 +29,13 @@ class JsonUsageErrors(click.Group):
                     code = super().main(argv, prog_name, complete_var, standalone_mode=False, **extra)
                 except click.ClickException as exc:
                     exc.show()
-                    _end(exc.exit_code, "error", exc.format_message(), as_json, shown=True)
+                    end(exc.exit_code, "error", exc.format_message(), as_json, shown="")
                 except click.Abort as exc:  # click's form of a KeyboardInterrupt (and of EOF at a prompt)
                     cause = exc.__cause__ or exc.__context__
                     if isinstance(cause, KeyboardInterrupt):
-                        _end(signals.exit_code(cause), "interrupted", f"interrupted ({cause or 'SIGINT'})", as_json)
-                    _end(1, "error", "aborted", as_json)
+                        end(signals.exit_code(cause), "interrupted", signals.describe(cause), as_json)
+                    end(1, "error", "aborted", as_json)
         except KeyboardInterrupt as exc:  # a signal as the command ended, its handlers not yet restored
-            _end(signals.exit_code(exc), "interrupted", f"interrupted ({exc or 'SIGINT'})", as_json)
+            end(signals.exit_code(exc), "interrupted", signals.describe(exc), as_json)
         sys.exit(code if isinstance(code, int) else exits.OK)
 
-
-def _end(code: int, status: str, message: str, as_json: bool, shown: bool = False):
-    if not shown:
-        click.echo(message, err=True)
-    if as_json and not Answer.printed:
-        emit_json_if_possible({"status": status, "reason": message})
-    sys.exit(code)

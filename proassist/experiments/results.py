@@ -73,9 +73,7 @@ def key_text(key: tuple) -> str:
     return f"{key[0]} α={key[1]:g} seed={key[2]}"
 
 
-def failure(status: str, reason: str) -> dict:
-    """A run that did not finish, with every key of the solve record (empty)."""
-    return unfinished(status, reason)
+failure = unfinished  # a run that did not finish: every key of the solve record, empty (runs/records.py)
 
 
 def read_lines(path: str) -> tuple[list, int]:
