@@ -3,8 +3,10 @@
 (search/completion.py), against the certified optimum where docs/search.md has one.
 
   python scripts/search_quality.py [--seeds 0-4] [ROW ...]
+  python scripts/search_quality.py --query-batch 1,2 [ROW ...]
 
 A ROW is PROBLEM@ALPHA (default: the rows of issue 19's targets). Prints a Markdown table.
+With --query-batch the columns are the values of Q given (completions on) instead.
 """
 
 from __future__ import annotations
@@ -31,25 +33,30 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("rows", nargs="*", default=ROWS)
     ap.add_argument("--seeds", default="0-4")
+    ap.add_argument("--query-batch", help="values of Q to compare, e.g. 1,2 (default: completions off and on)")
     args = ap.parse_args()
     seeds = seeds_of(args.seeds)
+    if args.query_batch:
+        columns = {f"Q = {q}": {"query_batch": int(q)} for q in args.query_batch.split(",")}
+    else:
+        columns = {"completions off": {"complete": False}, "default (completions on)": {}}
     print(provenance.stamp(sys.argv))
-    print("| problem | α | J per seed, completions off | J per seed, default (completions on) | s per seed |")
-    print("|---|---|---|---|---|")
+    print("| problem | α | " + " | ".join(f"J per seed, {c}" for c in columns) + " | s per seed, each column |")
+    print("|---|---|" + "---|" * (len(columns) + 1))
     for row in args.rows:
         path, _, alpha = row.partition("@")
-        js = {}
-        t0 = time.perf_counter()
-        for complete in (False, True):
-            js[complete] = []
+        cells, times = [], []
+        for changes in columns.values():
+            js = []
+            t0 = time.perf_counter()
             for seed in seeds:
-                params = SearchParams(alpha=float(alpha), seed=seed, complete=complete)
+                params = SearchParams(alpha=float(alpha), seed=seed, **changes)
                 with SolveSession(path, config=SolveConfig(search=params)) as s:
                     best = s.answer(s.mcts(params), params)
-                js[complete].append(None if best is None else params.objective(best.k, best.evaluation.human_cost))
-        per = (time.perf_counter() - t0) / (2 * len(seeds))
-        show = lambda xs: ", ".join("none" if j is None else f"{j:g}" for j in xs)  # noqa: E731
-        print(f"| {path} | {alpha} | {show(js[False])} | {show(js[True])} | {per:.1f} |", flush=True)
+                js.append(None if best is None else params.objective(best.k, best.evaluation.human_cost))
+            times.append(f"{(time.perf_counter() - t0) / len(seeds):.1f}")
+            cells.append(", ".join("none" if j is None else f"{j:g}" for j in js))
+        print(f"| {path} | {alpha} | {' | '.join(cells)} | {', '.join(times)} |", flush=True)
     return 0
 
 

@@ -160,6 +160,19 @@ def test_other_settings_are_refused_for_an_existing_file(tmp_path):
     assert len(lines_of(out)) == 1
 
 
+def test_rounds_of_queries_are_a_setting_of_the_file(tmp_path):
+    """--query-batch changes answers, so it is one of a file's settings; its default is
+    left out of them, so files written before it existed still match."""
+    out = str(tmp_path / "r.jsonl")
+    assert batch(TOY, "-m", "200", "--out", out).exit_code == exits.OK
+    assert "query_batch" not in lines_of(out)[0]["params"]["search"]
+    r = batch(TOY, "-m", "200", "--query-batch", "2", "--seeds", "1", "--out", out)
+    assert r.exit_code == exits.BAD_INPUT and "query_batch" in r.stderr
+    other = str(tmp_path / "q.jsonl")
+    assert batch(TOY, "-m", "200", "--query-batch", "2", "--out", other).exit_code == exits.OK
+    assert lines_of(other)[0]["params"]["search"]["query_batch"] == 2
+
+
 def test_bad_input_is_an_error_line_and_retry_failed_reruns_it(tmp_path, toy_folder):
     good, broken = toy_folder / "good.pddl", toy_folder / "broken.pddl"
     shutil.copy(TOY, good)

@@ -121,17 +121,29 @@ def test_same_tree_as_the_python_search(path, m, seed):
 
 
 @pytest.mark.parametrize("variation", [dict(guided=False), dict(count_observable_only=True), dict(budget=4),
-                                       dict(exploration=0.5, epsilon=0.1, alpha=0.9)])
+                                       dict(exploration=0.5, epsilon=0.1, alpha=0.9), dict(query_batch=2),
+                                       dict(query_batch=5, guided=False)])
 def test_same_tree_with_other_parameters(variation):
     with SolveSession(str(USAR / "running-example.pddl")) as s:
         same_tree(s, SearchParams(iterations=1500, seed=1, **variation))
 
 
+@pytest.mark.parametrize("path, m", [CASES[1], CASES[4], CASES[6]], ids=lambda x: getattr(x, "stem", str(x)))
+@pytest.mark.parametrize("q", [2, 4])
+def test_same_tree_with_rounds_of_queries(path, m, q):
+    """Rounds that gather Q beliefs under a virtual loss (--query-batch) grow the same
+    tree in both searches."""
+    with SolveSession(str(path)) as s:
+        _, _, nodes, _ = same_tree(s, SearchParams(iterations=m, seed=1, query_batch=q))
+        assert nodes > 100
+
+
 @pytest.mark.parametrize("robot_goal", ["", "(:robot-goal (told c))"])
-def test_same_tree_with_belief_variants_and_observations(rumor, robot_goal):
+@pytest.mark.parametrize("q", [1, 3])
+def test_same_tree_with_belief_variants_and_observations(rumor, robot_goal, q):
     with SolveSession(rumor(robot_goal)) as s:
         for seed in range(3):
-            _, _, nodes, _ = same_tree(s, SearchParams(iterations=400, seed=seed))
+            _, _, nodes, _ = same_tree(s, SearchParams(iterations=400, seed=seed, query_batch=q))
             assert nodes > 20
 
 

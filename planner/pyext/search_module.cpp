@@ -159,9 +159,9 @@ bool fill(Core* core, PyObject* args) {
     int count_observable_only;
     unsigned long long seed;
     int speculate, complete, guided;
-    if (!PyArg_ParseTuple(params, "iidddddpKdppp", &p.budget, &p.iterations, &p.reward, &p.failure_cost,
+    if (!PyArg_ParseTuple(params, "iidddddpKdpppi", &p.budget, &p.iterations, &p.reward, &p.failure_cost,
                           &p.epsilon, &p.exploration, &p.alpha, &count_observable_only, &seed, &p.time_limit,
-                          &speculate, &complete, &guided))
+                          &speculate, &complete, &guided, &p.query_batch))
         return false;
     p.complete = complete;
     p.guided = guided;

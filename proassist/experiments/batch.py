@@ -46,6 +46,8 @@ def settings_of(config: SolveConfig) -> dict:
     per run; the number of planner workers changes no answer)."""
     search = dataclasses.asdict(config.search)
     del search["alpha"], search["seed"]
+    if search["query_batch"] == 1:  # Algorithm 1's rounds: left out, so older files keep matching
+        del search["query_batch"]
     settings = {"search": search, "planner": config.planner.planner, "exact": config.exact,
                 "query_time_limit": config.query_time_limit, "max_belief": config.max_belief}
     planner_options = {k: v for k, v in config.planner.options().items() if k in ("binary", "mode")}

@@ -36,6 +36,11 @@ class NodeEvaluator:
         self.on_query = on_query  # called with each belief sent to the planner (e.g. --dump-problems)
         self.cache: dict = {}  # (true state, projected belief) -> Evaluation
         self.answers: dict = {}  # projected belief -> the planner's answer (failures are asked again)
+        # the projected beliefs answered (not failures) since MCTS began: what its rounds need
+        # not wait for, whatever an earlier search on this evaluator asked
+        self.known: set = set()
+        # failures kept while MCTS's round that met them lasts (a dict then), asked again after it
+        self.failed: dict | None = None
         self.evaluations = 0
         self.planner_limits = 0  # planner answers "limit" or "failed"
 
@@ -49,6 +54,8 @@ class NodeEvaluator:
         hit = self.cache.get(key)
         if hit is None:
             hit = self.cache[key] = self.judge(state, belief, key[1])
+        elif key[1] in self.answers:
+            self.known.add(key[1])
         return hit
 
     def answer(self, projected: frozenset) -> PlanResult:
@@ -58,7 +65,8 @@ class NodeEvaluator:
     def answer_many(self, projecteds: list) -> list:
         """H's planner on several projected beliefs; those not answered yet go to the
         planner at once (a pool of planner processes answers them in parallel)."""
-        todo = list(dict.fromkeys(b for b in projecteds if b not in self.answers))
+        failed = self.failed if self.failed is not None else {}
+        todo = list(dict.fromkeys(b for b in projecteds if b not in self.answers and b not in failed))
         if todo:
             if self.on_query is not None:
                 for b in todo:
@@ -69,7 +77,10 @@ class NodeEvaluator:
                     self.planner_limits += 1
                 if r.status != FAILED:  # a crashed backend may do better next time
                     self.answers[b] = r
-        return [self.answers[b] if b in self.answers else fresh[b] for b in projecteds]
+                else:
+                    failed[b] = r
+        self.known.update(b for b in projecteds if b in self.answers)
+        return [self.answers[b] if b in self.answers else failed[b] for b in projecteds]
 
     @property
     def parallel(self) -> bool:

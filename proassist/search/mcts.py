@@ -39,10 +39,11 @@ class UtilityTreeSearch:
         self.completer = Completer(expander.inst, evaluator, params) if params.complete else None
         self.root = None
         self.met: dict = {}  # the evaluations met, one per (true state, projected belief)
-        # where H's planner answers several queries at once, a node's children are asked
-        # about together before its first expansion; their answers are the same either way
-        self.speculate = evaluator.parallel
+        # where H's planner answers several queries at once, or the search gathers them, a
+        # node's children are asked about together before its first expansion
+        self.speculate = evaluator.parallel or params.query_batch > 1
         self.speculated: set = set()
+        self.round: list = []  # the beliefs the round asks about, in order, each once
 
     def value(self, node: Node) -> float:
         """reward − ε·cost for an evaluated node (lines 14-21)."""
@@ -55,24 +56,47 @@ class UtilityTreeSearch:
         p = self.params
         self.root = root
         self.table[(root.state, root.belief)] = root.k
+        self.evaluator.known = set()
         deadline = time.perf_counter() + p.time_limit if p.time_limit else None
-        for it in range(1, p.iterations + 1):
-            if root.exhausted or (deadline is not None and time.perf_counter() > deadline):
+        it = 0
+        while it < p.iterations:
+            waiting, done = [], it
+            # a round: iterations until Q beliefs wait for H's planner; a leaf whose belief
+            # was answered is evaluated at once, the others wait for the round's batch
+            while it < p.iterations and len(self.round) < p.query_batch:
+                if root.exhausted or (deadline is not None and time.perf_counter() > deadline):
+                    break
+                node = self._select(root, it + 1)
+                if node is None:  # only the round's waiting leaves are left to descend to
+                    break
+                it = self.iterations = it + 1
+                child = self._expand(node)
+                if child is None:
+                    self._mark_exhausted(node)
+                elif self._answered(child):
+                    self._evaluate(child)
+                else:
+                    self._gather([child.belief])
+                    waiting.append(child)
+                    self._pend(child, 1)
+                if self.progress is not None:
+                    self.progress(it)
+            if it == done:
                 break
-            self.iterations = it
-            node = self._select(root, it)
-            child = self._expand(node)
-            if child is None:
-                self._mark_exhausted(node)
-            else:
-                child.evaluation = ev = self.evaluator.evaluate(child.state, child.belief)
-                self.met[id(ev)] = ev  # the evaluator keeps one object a key
-                if self.completer is not None:
-                    self.completer.after(child)
-                self._backpropagate(child, self.value(child))
-            if self.progress is not None:
-                self.progress(it)
+            self.evaluator.failed = {}
+            self._ask()
+            for child in waiting:
+                self._pend(child, -1)
+                self._evaluate(child)
+            self.evaluator.failed = None
         return root
+
+    def _evaluate(self, child: Node) -> None:
+        child.evaluation = ev = self.evaluator.evaluate(child.state, child.belief)
+        self.met[id(ev)] = ev  # the evaluator keeps one object a key
+        if self.completer is not None:
+            self.completer.after(child)
+        self._backpropagate(child, self.value(child))
 
     def failure_reasons(self) -> list:
         """Why the nodes this search evaluated are not valid ends, one reason a
@@ -93,13 +117,20 @@ class UtilityTreeSearch:
             node.untried = self.expander.applicable(node)
         return node.untried
 
-    def _select(self, node: Node, it: int) -> Node:
+    def _select(self, node: Node, it: int) -> Node | None:
+        loss = -self.params.epsilon * self.params.failure_cost  # a failure's value
         while not self._untried(node):
-            nxt = select_child(node, it, self.params.exploration, self.params.epsilon)
+            nxt = select_child(node, it, self.params.exploration, self.params.epsilon, loss)
             if nxt is None:
-                return node
+                return None if node.pending else node
             node = nxt
         return node
+
+    @staticmethod
+    def _pend(node: Node, d: int) -> None:
+        while node is not None:
+            node.pending += d
+            node = node.parent
 
     def _pick(self, node: Node, untried: list) -> int:
         """The untried action to expand: at random, or — with a side goal and
@@ -116,11 +147,31 @@ class UtilityTreeSearch:
         dist.pop(j)
         return untried.pop(j)
 
+    def _answered(self, node: Node) -> bool:
+        """Whether the node's evaluation needs no new answer of H's planner."""
+        return not node.belief or self.evaluator.planner.project(node.belief) in self.evaluator.known
+
     def _ask_children(self, node: Node, untried: list) -> None:
         self.speculated.add(id(node))
-        inst, project = self.expander.inst, self.evaluator.planner.project
-        beliefs = [update(inst, node.belief, inst.robot[i], inst.robot[i].action.apply(node.state)) for i in untried]
-        self.evaluator.answer_many(list(dict.fromkeys(project(b) for b in beliefs if b)))
+        inst = self.expander.inst
+        self._gather([update(inst, node.belief, inst.robot[i], inst.robot[i].action.apply(node.state))
+                      for i in untried])
+
+    def _gather(self, beliefs: list) -> None:
+        """Adds to the round's batch the projections of ``beliefs`` not answered yet."""
+        known, project = self.evaluator.known, self.evaluator.planner.project
+        for b in beliefs:
+            if b:
+                pb = project(b)
+                if pb not in known and pb not in self.round:
+                    self.round.append(pb)
+
+    def _ask(self) -> None:
+        """H's planner on the round's beliefs at once: its waiting leaves' and those of the
+        children of the nodes it expanded first."""
+        batch, self.round = self.round, []
+        if batch:
+            self.evaluator.answer_many(batch)
 
     def _expand(self, node: Node) -> Node | None:
         untried = self._untried(node)

@@ -38,6 +38,9 @@ class SearchParams:
                                       optional=True)
     complete: bool = option(True, "Complete R's side goal greedily from the nodes that help H, and take the best "
                             "valid completion as a candidate answer (search/completion.py).", negation="--no-complete")
+    query_batch: int = option(1, "Q: H's planner is asked once at least Q beliefs wait (the leaves waiting hold a "
+                              "virtual loss), so --workers N can answer Q at once. 1: one at a time, as Algorithm 1; "
+                              "the answer depends on Q, never on --workers.", low=1, high=64)
 
     def __post_init__(self):
         check(self)

@@ -7,20 +7,26 @@ import math
 from .tree import Node
 
 
-def uct(child: Node, iterations: int, c: float, eps: float) -> float:
-    """U/(N+ε) + C·sqrt(ln(iterations)/N), as in the paper; unvisited children first."""
-    if child.visits == 0:
+def uct(child: Node, iterations: int, c: float, eps: float, loss: float = 0.0) -> float:
+    """U/(N+ε) + C·sqrt(ln(iterations)/N), as in the paper; unvisited children first.
+    Each leaf of the round still pending below ``child`` counts as a visit of value
+    ``loss`` (a virtual loss), so the round's next selection looks elsewhere."""
+    visits, u = child.visits, child.utility
+    if child.pending:
+        visits, u = visits + child.pending, u + child.pending * loss
+    if visits == 0:
         return math.inf
-    return child.utility / (child.visits + eps) + c * math.sqrt(math.log(max(iterations, 1)) / child.visits)
+    return u / (visits + eps) + c * math.sqrt(math.log(max(iterations, 1)) / visits)
 
 
-def select_child(node: Node, iterations: int, c: float, eps: float) -> Node | None:
-    """The child with the highest UCT score among those not exhausted (ties: first expanded)."""
+def select_child(node: Node, iterations: int, c: float, eps: float, loss: float = 0.0) -> Node | None:
+    """The child with the highest UCT score among those not exhausted and evaluated
+    (ties: first expanded)."""
     best, best_score = None, -math.inf
     for child in node.children.values():
-        if child.exhausted:
+        if child.exhausted or child.evaluation is None:
             continue
-        score = uct(child, iterations, c, eps)
+        score = uct(child, iterations, c, eps, loss)
         if score > best_score:
             best, best_score = child, score
     return best

@@ -29,6 +29,7 @@ class Node:
     untried: list | None = None  # robot action indices not expanded yet (None: not computed)
     untried_h: list | None = None  # guided expansion: h_max to R's side goal after each untried action
     visits: int = 0
+    pending: int = 0  # leaves of this round at or below this node, not backed up yet (a virtual loss each)
     utility: float = 0.0  # sum of backed-up values
     best_valid: float = float("-inf")  # the highest value of a valid node at or below this one
     evaluation: Evaluation | None = None

@@ -233,29 +233,39 @@ bool UtilityTree::dominated(int child, int by) const {
     return beliefs_.contains(b.belief, states_.get(b.state)) && beliefs_.subset(b.belief, c.belief);
 }
 
-// The children's projected beliefs H's planner has not answered yet, asked at once.
-bool UtilityTree::speculate(int n, const Ask& ask) {
+// mcts.py's _ask_children: the children's projected beliefs, into the round's batch
+void UtilityTree::speculate(int n) {
     nodes_[n].speculated = true;
-    std::vector<int> batch;
     for (int i : std::vector<int>(untried(n))) {
         const RobotAction& ra = inst_.robot[i];
-        int next = successor(ra.act, nodes_[n].state);
-        int belief = update(nodes_[n].belief, ra, next);
-        if (beliefs_.count(belief) == 0) continue;
-        int proj = projected(belief);
-        if (!answers_.count(proj) && std::find(batch.begin(), batch.end(), proj) == batch.end()) batch.push_back(proj);
+        gather(update(nodes_[n].belief, ra, successor(ra.act, nodes_[n].state)));
     }
+}
+
+// mcts.py's _gather: a belief's projection into the round's batch, unless answered or there
+void UtilityTree::gather(int belief) {
+    if (beliefs_.count(belief) == 0) return;
+    int proj = projected(belief);
+    if (!answers_.count(proj) && std::find(round_.begin(), round_.end(), proj) == round_.end()) round_.push_back(proj);
+}
+
+bool UtilityTree::answered(int n) {
+    return beliefs_.count(nodes_[n].belief) == 0 || answers_.count(projected(nodes_[n].belief)) > 0;
+}
+
+bool UtilityTree::ask_round(const Ask& ask) {
+    std::vector<int> batch;
+    batch.swap(round_);
     if (batch.empty()) return true;
     std::vector<Answer> got;
     if (!ask(batch, got) || got.size() != batch.size()) return false;
-    for (size_t j = 0; j < batch.size(); ++j)
-        if (got[j].cacheable) answers_.emplace(batch[j], std::move(got[j]));
+    for (size_t j = 0; j < batch.size(); ++j) (got[j].cacheable ? answers_ : failed_).emplace(batch[j], std::move(got[j]));
     return true;
 }
 
-int UtilityTree::expand(int n, const Ask& ask) {
+int UtilityTree::expand(int n) {
     untried(n);
-    if (p_.speculate && !nodes_[n].speculated && !speculate(n, ask)) return -2;
+    if (p_.speculate && !nodes_[n].speculated) speculate(n);
     while (!nodes_[n].untried.empty()) {
         int i = pick(n);
         const RobotAction& ra = inst_.robot[i];
@@ -282,20 +292,37 @@ int UtilityTree::expand(int n, const Ask& ask) {
 // selection.py's select_child: the child with the highest UCT score among those not
 // exhausted (ties: the first expanded), -1 for none
 int UtilityTree::select_child(int n, int it) const {
-    const double eps = p_.epsilon, C = p_.exploration;
+    const double eps = p_.epsilon, C = p_.exploration, loss = -p_.epsilon * p_.failure_cost;
     const double log_it = std::log(double(std::max(it, 1)));
     int best = -1;
     double best_score = -HUGE_VAL;
     for (const auto& [action, c] : nodes_[n].children) {
         const Node& ch = nodes_[c];
-        if (ch.exhausted) continue;
-        double score = ch.visits == 0 ? HUGE_VAL : ch.utility / (ch.visits + eps) + C * std::sqrt(log_it / ch.visits);
+        if (ch.exhausted || ch.eval < 0) continue;
+        double visits = ch.visits, u = ch.utility;
+        if (ch.pending) visits += ch.pending, u += ch.pending * loss;  // the round's virtual losses
+        double score = visits == 0 ? HUGE_VAL : u / (visits + eps) + C * std::sqrt(log_it / visits);
         if (score > best_score) {
             best = c;
             best_score = score;
         }
     }
     return best;
+}
+
+// mcts.py's _select
+int UtilityTree::select(int it) {
+    int n = 0;
+    while (untried(n).empty()) {
+        int next = select_child(n, it);
+        if (next < 0) return nodes_[n].pending ? -1 : n;
+        n = next;
+    }
+    return n;
+}
+
+void UtilityTree::pend(int n, int d) {
+    for (; n >= 0; n = nodes_[n].parent) nodes_[n].pending += d;
 }
 
 bool UtilityTree::evaluate(int n, const Ask& ask) {
@@ -324,13 +351,22 @@ bool UtilityTree::judge(int state, int belief, int proj, const Ask& ask, Evaluat
         ev.reason = Reason::EmptyBelief;
         return true;
     }
+    const Answer* got = nullptr;
     auto known = answers_.find(proj);
+    if (known != answers_.end()) got = &known->second;
+    auto failed = judging_batch_ ? failed_.find(proj) : failed_.end();
+    if (!got && failed != failed_.end()) got = &failed->second;
     std::vector<Answer> fresh;
-    if (known == answers_.end()) {
+    if (!got) {
         if (!ask({proj}, fresh) || fresh.size() != 1) return false;
-        if (fresh[0].cacheable) known = answers_.emplace(proj, fresh[0]).first;
+        if (fresh[0].cacheable)
+            got = &answers_.emplace(proj, fresh[0]).first->second;
+        else if (judging_batch_)
+            got = &failed_.emplace(proj, fresh[0]).first->second;
+        else
+            got = &fresh[0];
     }
-    const Answer& r = known != answers_.end() ? known->second : fresh[0];
+    const Answer& r = *got;
     ev.answer = r.id;
     if (!r.solved) {
         ev.reason = Reason::Planner;
@@ -400,32 +436,51 @@ int UtilityTree::run(int root_state, int root_belief, const Ask& ask, const Stop
     using clock = std::chrono::steady_clock;
     const auto deadline = clock::now() + std::chrono::duration_cast<clock::duration>(
                                              std::chrono::duration<double>(p_.time_limit));
-    int done = 0;
-    for (int it = 1; it <= p_.iterations; ++it) {
-        if (nodes_[0].exhausted || (p_.time_limit > 0 && clock::now() > deadline)) break;
-        done = it;
-        int n = 0;
-        while (untried(n).empty()) {  // mcts.py's _select
-            int next = select_child(n, it);
-            if (next < 0) break;
-            n = next;
-        }
-        int c = expand(n, ask);
-        if (c == -2) return -1;
-        if (c < 0) {
-            mark_exhausted(n);
-        } else {
-            if (!evaluate(c, ask)) return -1;
-            const Evaluation ev = evals_[nodes_[c].eval];
-            if (p_.complete && ev.success) {
-                if (side_target_.exists && !ev.valid && !complete(c, side_target_, ask)) return -1;
-                if (help_target_.exists && !complete(c, help_target_, ask)) return -1;
+    int it = 0;
+    while (it < p_.iterations) {
+        // mcts.py's run: a round of iterations until Q beliefs wait for H's planner
+        std::vector<int> waiting;
+        const int done = it;
+        while (it < p_.iterations && int(round_.size()) < p_.query_batch) {
+            if (nodes_[0].exhausted || (p_.time_limit > 0 && clock::now() > deadline)) break;
+            int n = select(it + 1);
+            if (n < 0) break;  // only the round's waiting leaves are left to descend to
+            ++it;
+            int c = expand(n);
+            if (c < 0) {
+                mark_exhausted(n);
+            } else if (answered(c)) {
+                if (!evaluate_leaf(c, ask)) return -1;
+            } else {
+                gather(nodes_[c].belief);
+                waiting.push_back(c);
+                pend(c, 1);
             }
-            backpropagate(c, value(c));
+            if (stop && stop(it)) return -1;
         }
-        if (stop && stop(it)) return -1;
+        if (it == done) break;
+        failed_.clear();
+        judging_batch_ = true;
+        if (!ask_round(ask)) return -1;
+        for (int c : waiting) {
+            pend(c, -1);
+            if (!evaluate_leaf(c, ask)) return -1;
+        }
+        judging_batch_ = false;
+        failed_.clear();
     }
-    return done;
+    return it;
+}
+
+bool UtilityTree::evaluate_leaf(int c, const Ask& ask) {
+    if (!evaluate(c, ask)) return false;
+    const Evaluation ev = evals_[nodes_[c].eval];
+    if (p_.complete && ev.success) {
+        if (side_target_.exists && !ev.valid && !complete(c, side_target_, ask)) return false;
+        if (help_target_.exists && !complete(c, help_target_, ask)) return false;
+    }
+    backpropagate(c, value(c));
+    return true;
 }
 
 // h_add of a state to the target over R's unary operators (search/completion.py's

@@ -83,6 +83,9 @@ struct Params {
     // children at once, so a pool of planner processes answers them in parallel. The
     // answers are those asked one by one later, so the tree is the same either way.
     bool speculate = false;
+    // Q: a round of iterations ends once Q beliefs wait for the planner (mcts.py's run);
+    // the leaves waiting hold a virtual loss. 1: one at a time, as Algorithm 1.
+    int query_batch = 1;
     // Complete R's side goal from every node that helps H but is not a valid end yet, and
     // what R can do of H's goal from every node that helps her (search/completion.py);
     // the valid ends found are candidate answers.
@@ -123,7 +126,7 @@ struct Node {
     std::vector<int> untried;
     std::vector<double> untried_h;
     bool untried_known = false, h_known = false, exhausted = false, speculated = false;
-    int visits = 0;
+    int visits = 0, pending = 0;  // pending: the round's waiting leaves at or below it
     double utility = 0.0, best_valid = -HUGE_VAL;
     int eval = -1;
 };
@@ -169,6 +172,9 @@ private:
     std::unordered_map<uint64_t, int> eval_of_;  // (state, projected belief) -> evaluation
     std::unordered_map<int, int> projection_;  // belief -> projected belief
     std::unordered_map<int, Answer> answers_;  // projected belief -> H's planner's answer
+    std::unordered_map<int, Answer> failed_;  // the failures met while a round's batch is judged
+    bool judging_batch_ = false;
+    std::vector<int> round_;  // the projected beliefs the round asks about, in order, each once
     std::unordered_map<int, double> side_h_;  // true state -> h_max to R's side goal
     std::vector<Evaluation> evals_;
     Candidate completion_;
@@ -185,8 +191,14 @@ private:
     const std::vector<int>& untried(int n);
     int pick(int n);
     double side_goal_h(int state);
-    int expand(int n, const Ask& ask);
-    bool speculate(int n, const Ask& ask);
+    int expand(int n);
+    void speculate(int n);
+    void gather(int belief);
+    bool ask_round(const Ask& ask);
+    bool answered(int n);
+    bool evaluate_leaf(int c, const Ask& ask);
+    int select(int it);  // -1: only the round's waiting leaves are left
+    void pend(int n, int d);
     int select_child(int n, int it) const;
     bool evaluate(int n, const Ask& ask);
     int evaluation_of(int state, int belief, const Ask& ask);  // -1: ask failed
