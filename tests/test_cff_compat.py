@@ -136,10 +136,10 @@ def run(*args):
 
 
 def test_solve_the_running_example_with_the_cff_backend(compat, tmp_path):
-    """The paper's configuration end to end. 1000 iterations (seed 0): with 300 the
-    search finds no assistive plan yet (with the native planner, 600 suffice); about
-    150 Conformant-FF runs, 35-40 s on 2 cores (measured 2026-12-14)."""
-    r = run("solve", RUNNING, "--planner", "cff", "--cff", compat, "--iterations", "1000", "--json")
+    """The paper's configuration end to end. 300 iterations (seed 0), enough since the
+    completions (search/completion.py; before them 1000 were needed): about 120
+    Conformant-FF runs."""
+    r = run("solve", RUNNING, "--planner", "cff", "--cff", compat, "--iterations", "300", "--json")
     assert r.exit_code == exits.OK, r.output
     rec = json.loads(r.stdout)
     assert rec["planner"] == "cff" and rec["status"] == "found" and rec["valid"] is True

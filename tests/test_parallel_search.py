@@ -94,17 +94,12 @@ def test_one_worker_asks_one_belief_at_a_time(monkeypatch):
     assert set(sizes) == {1}
 
 
-def test_same_answer_with_two_conformant_ff_processes(tmp_path):
+@pytest.mark.parametrize("q", [1, 2])
+def test_same_answer_with_two_conformant_ff_processes(tmp_path, q):
     """Conformant-FF's backend through proassist's compatible mode as the binary (a
-    process a query, as with the real one): two workers give the same joint plan."""
+    process a query, as with the real one): two workers give the same joint plan, with
+    one node's children asked ahead (Q = 1) and with rounds of two queries."""
     cff = compat_wrapper(tmp_path)
-    one = _answer(USAR / "p01.pddl", PlannerConfig("cff", cff=cff, workers=1), 300)
-    two = _answer(USAR / "p01.pddl", PlannerConfig("cff", cff=cff, workers=2), 300)
-    assert one == two and one["status"] == "found"
-
-
-def test_rounds_give_the_same_answer_with_two_conformant_ff_processes(tmp_path):
-    cff = compat_wrapper(tmp_path)
-    one = _answer(USAR / "p01.pddl", PlannerConfig("cff", cff=cff, workers=1), 300, q=2)
-    two = _answer(USAR / "p01.pddl", PlannerConfig("cff", cff=cff, workers=2), 300, q=2)
+    one = _answer(USAR / "p01.pddl", PlannerConfig("cff", cff=cff, workers=1), 100, q)
+    two = _answer(USAR / "p01.pddl", PlannerConfig("cff", cff=cff, workers=2), 100, q)
     assert one == two and one["status"] == "found"
