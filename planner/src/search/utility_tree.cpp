@@ -290,7 +290,7 @@ int UtilityTree::expand(int n) {
 }
 
 // selection.py's select_child: the child with the highest UCT score among those not
-// exhausted (ties: the first expanded), -1 for none
+// exhausted and evaluated (ties: the first expanded), -1 for none
 int UtilityTree::select_child(int n, int it) const {
     const double eps = p_.epsilon, C = p_.exploration, loss = -p_.epsilon * p_.failure_cost;
     const double log_it = std::log(double(std::max(it, 1)));
@@ -430,6 +430,9 @@ void UtilityTree::mark_exhausted(int n) {
 int UtilityTree::run(int root_state, int root_belief, const Ask& ask, const Stop& stop) {
     nodes_.clear();
     table_.clear();
+    round_.clear();
+    failed_.clear();
+    judging_batch_ = false;
     completion_ = Candidate();
     nodes_.emplace_back(root_state, root_belief, 0, 0, -1, -1);
     table_[key(root_state, root_belief)] = 0;
