@@ -21,8 +21,11 @@ def fake_binary(folder: pathlib.Path, script: str, name: str = "cff") -> str:
 
 def compat_wrapper(folder: pathlib.Path) -> str:
     """``PATH -o D -f P`` as Conformant-FF's command line, answered by proassist's
-    compatible mode in this interpreter (the wrapper docs/cff-backend.md shows)."""
-    return fake_binary(folder, f'exec "{sys.executable}" -m proassist.cli conformant --cff-output "$@"\n')
+    compatible mode in this interpreter (the wrapper docs/cff-backend.md shows). Python
+    3.11's safe path keeps the working folder's proassist/ (a checkout's, without the
+    built extensions) from replacing the one the tests run."""
+    return fake_binary(folder, f'export PYTHONSAFEPATH=1\nexec "{sys.executable}" -m proassist.cli conformant '
+                               '--cff-output "$@"\n')
 
 
 def printing(folder: pathlib.Path, stdout: str = "", stderr: str = "", code: int = 0, name: str = "cff") -> str:

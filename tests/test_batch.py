@@ -160,6 +160,20 @@ def test_other_settings_are_refused_for_an_existing_file(tmp_path):
     assert len(lines_of(out)) == 1
 
 
+def test_runs_import_the_batchs_proassist_not_the_working_folders(tmp_path, monkeypatch):
+    """A run's process imports the package the batch runs: a source checkout's proassist/
+    in the working folder (where pip install built nothing) must not take its place."""
+    decoy = tmp_path / "proassist"
+    decoy.mkdir()
+    (decoy / "__init__.py").write_text("raise ImportError('the working folder\\'s proassist')\n")
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / "r.jsonl"
+    r = batch(str(TOY), "-m", "200", "--out", str(out))
+    assert r.exit_code == exits.OK, r.stderr
+    (ln,) = lines_of(out)
+    assert ln["status"] == "found" and ln["valid"], ln
+
+
 def test_rounds_of_queries_are_a_setting_of_the_file(tmp_path):
     """--query-batch changes answers, so it is one of a file's settings; its default is
     left out of them, so files written before it existed still match."""

@@ -2,16 +2,16 @@
 
 A run that hangs, exhausts memory or crashes the interpreter takes only its child
 down: the caller kills it at the time limit and records why, and the batch goes
-on. The child is a fresh ``python -m proassist.experiments.isolated`` (not a
-multiprocessing fork) so it also works inside Dask workers, whose daemonic
-processes may not fork children of their own, and inherits no state from the
-batch. The spec goes in on stdin, the result line comes back on stdout.
+on. The child is a fresh interpreter running ``main`` (not a multiprocessing
+fork) so it also works inside Dask workers, whose daemonic processes may not fork
+children of their own, and inherits no state from the batch. The spec goes in on stdin, the result line comes back on stdout.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import pathlib
 import signal
 import subprocess
 import sys
@@ -28,6 +28,18 @@ POLL_S = 0.25  # how often a waiting caller looks at its stop flag
 # introduced later would show the same in every run, not as noise between runs.
 HASH_SEED = "0"
 PARENT_VAR = "PROASSIST_RUN_PARENT"
+# The child imports the proassist the batch runs: ``python -m`` would put the working folder
+# first, and there a source checkout's proassist/ lacks the built extensions (the child
+# then ran the pure-Python search, ten times slower). Its '' entry gives way to the folder
+# this package is in, or just goes where that folder is on the path already.
+PACKAGE_FOLDER = str(pathlib.Path(__file__).resolve().parents[2])
+CHILD = ("import os, sys\n"
+         "root = sys.argv[1]\n"
+         "if sys.path and sys.path[0] == '':\n"
+         "    known = any(os.path.realpath(p) == root for p in sys.path[1:] if p)\n"
+         "    sys.path[0:1] = [] if known else [root]\n"
+         "from proassist.experiments.isolated import main\n"
+         "main()\n")
 KILL_GRACE_S = 5.0  # past its time limit, for a run to stop itself and write its timeout line
 STOP_WAIT_S = 3.0  # after TERM, for a run to stop its workers, before it is killed
 
@@ -43,7 +55,7 @@ def run_isolated(spec: dict, time_limit: float | None = None, stop: threading.Ev
     spec = {**spec, "run_time_limit": time_limit}
     try:
         with signals.starting_child() as in_child:
-            proc = subprocess.Popen([sys.executable, "-m", "proassist.experiments.isolated"], stdin=subprocess.PIPE,
+            proc = subprocess.Popen([sys.executable, "-c", CHILD, PACKAGE_FOLDER], stdin=subprocess.PIPE,
                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=in_child,
                                     env={**os.environ, "PYTHONHASHSEED": HASH_SEED, PARENT_VAR: str(os.getpid())})
     except OSError as exc:  # e.g. too many processes: this run fails, the batch goes on
