@@ -77,19 +77,15 @@ def test_rounds_do_not_depend_on_an_earlier_search(compiled):
 
 @pytest.mark.parametrize("compiled", [True, False])
 def test_children_go_to_the_pool_together(compiled, monkeypatch):
-    sizes = []
     with SolveSession(str(USAR / "p01.pddl"), config=SolveConfig(planner=PlannerConfig(workers=2))) as s:
-        solve_many = s.planner.solve_many
-        monkeypatch.setattr(s.planner, "solve_many", lambda beliefs: sizes.append(len(beliefs)) or solve_many(beliefs))
+        sizes = _batches(monkeypatch, s)
         s.mcts(SearchParams(iterations=500), compiled=compiled)
     assert max(sizes) > 1  # batches, not one query at a time
 
 
 def test_one_worker_asks_one_belief_at_a_time(monkeypatch):
-    sizes = []
     with SolveSession(str(USAR / "p01.pddl")) as s:
-        solve_many = s.planner.solve_many
-        monkeypatch.setattr(s.planner, "solve_many", lambda beliefs: sizes.append(len(beliefs)) or solve_many(beliefs))
+        sizes = _batches(monkeypatch, s)
         s.mcts(SearchParams(iterations=500))
     assert set(sizes) == {1}
 

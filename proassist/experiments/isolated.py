@@ -4,7 +4,8 @@ A run that hangs, exhausts memory or crashes the interpreter takes only its chil
 down: the caller kills it at the time limit and records why, and the batch goes
 on. The child is a fresh interpreter running ``main`` (not a multiprocessing
 fork) so it also works inside Dask workers, whose daemonic processes may not fork
-children of their own, and inherits no state from the batch. The spec goes in on stdin, the result line comes back on stdout.
+children of their own, and inherits no state from the batch. The spec goes in on
+stdin, the result line comes back on stdout.
 """
 
 from __future__ import annotations

@@ -185,6 +185,6 @@ def _instance(expander: Expander, evaluator: NodeEvaluator, params: SearchParams
     human = (actions_bytes(task.actions, n), dnf(task.goal), None if goal is None else dnf(goal), evaluator.unassisted)
     p = params
     numbers = (p.budget, p.iterations, p.reward, p.failure_cost, p.epsilon, p.exploration, p.alpha,
-               p.count_observable_only, p.seed, p.time_limit or 0.0, evaluator.parallel or p.query_batch > 1,
+               p.count_observable_only, p.seed, p.time_limit or 0.0, evaluator.asks_ahead(p.query_batch),
                p.complete, p.guided, p.query_batch)
     return n, actions, views, masks, side, human, numbers

@@ -11,6 +11,7 @@ per projected belief (``answer``).
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 from ..ground.macopp import GroundInstance
@@ -39,7 +40,7 @@ class NodeEvaluator:
         # the projected beliefs answered (not failures) since MCTS began: what its rounds need
         # not wait for, whatever an earlier search on this evaluator asked
         self.known: set = set()
-        # failures kept while MCTS's round that met them lasts (a dict then), asked again after it
+        # failures kept while MCTS's round that met them lasts (keeping_failures), asked again after it
         self.failed: dict | None = None
         self.evaluations = 0
         self.planner_limits = 0  # planner answers "limit" or "failed"
@@ -82,10 +83,24 @@ class NodeEvaluator:
         self.known.update(b for b in projecteds if b in self.answers)
         return [self.answers[b] if b in self.answers else failed[b] for b in projecteds]
 
+    @contextlib.contextmanager
+    def keeping_failures(self):
+        """A failed answer met in the block is not asked again in it (it is after it)."""
+        self.failed = {}
+        try:
+            yield
+        finally:
+            self.failed = None
+
     @property
     def parallel(self) -> bool:
         """Whether the planner answers several queries at once (worth asking in batches)."""
         return self.planner.workers > 1 and self.planner.capabilities.parallel
+
+    def asks_ahead(self, query_batch: int) -> bool:
+        """Whether MCTS asks about a node's children before its first expansion: where the
+        planner answers several queries at once, or rounds gather Q > 1 of them."""
+        return self.parallel or query_batch > 1
 
     def judge(self, state: int, belief: frozenset, projected: frozenset) -> Evaluation:
         if not belief:

@@ -39,9 +39,7 @@ class UtilityTreeSearch:
         self.completer = Completer(expander.inst, evaluator, params) if params.complete else None
         self.root = None
         self.met: dict = {}  # the evaluations met, one per (true state, projected belief)
-        # where H's planner answers several queries at once, or the search gathers them, a
-        # node's children are asked about together before its first expansion
-        self.speculate = evaluator.parallel or params.query_batch > 1
+        self.speculate = evaluator.asks_ahead(params.query_batch)
         self.speculated: set = set()
         self.round: list = []  # the beliefs the round asks about, in order, each once
 
@@ -73,22 +71,20 @@ class UtilityTreeSearch:
                 child = self._expand(node)
                 if child is None:
                     self._mark_exhausted(node)
-                elif self._answered(child):
+                elif not self._gather(child.belief):  # answered already: no need to wait
                     self._evaluate(child)
                 else:
-                    self._gather([child.belief])
                     waiting.append(child)
                     self._pend(child, 1)
                 if self.progress is not None:
                     self.progress(it)
             if it == done:
                 break
-            self.evaluator.failed = {}
-            self._ask()
-            for child in waiting:
-                self._pend(child, -1)
-                self._evaluate(child)
-            self.evaluator.failed = None
+            with self.evaluator.keeping_failures():
+                self._ask()
+                for child in waiting:
+                    self._pend(child, -1)
+                    self._evaluate(child)
         return root
 
     def _evaluate(self, child: Node) -> None:
@@ -147,24 +143,23 @@ class UtilityTreeSearch:
         dist.pop(j)
         return untried.pop(j)
 
-    def _answered(self, node: Node) -> bool:
-        """Whether the node's evaluation needs no new answer of H's planner."""
-        return not node.belief or self.evaluator.planner.project(node.belief) in self.evaluator.known
-
     def _ask_children(self, node: Node, untried: list) -> None:
         self.speculated.add(id(node))
         inst = self.expander.inst
-        self._gather([update(inst, node.belief, inst.robot[i], inst.robot[i].action.apply(node.state))
-                      for i in untried])
+        for i in untried:
+            self._gather(update(inst, node.belief, inst.robot[i], inst.robot[i].action.apply(node.state)))
 
-    def _gather(self, beliefs: list) -> None:
-        """Adds to the round's batch the projections of ``beliefs`` not answered yet."""
-        known, project = self.evaluator.known, self.evaluator.planner.project
-        for b in beliefs:
-            if b:
-                pb = project(b)
-                if pb not in known and pb not in self.round:
-                    self.round.append(pb)
+    def _gather(self, belief: frozenset) -> bool:
+        """Whether H's planner has to be asked about ``belief`` (projected) for this search:
+        then it is in the round's batch."""
+        if not belief:
+            return False
+        pb = self.evaluator.planner.project(belief)
+        if pb in self.evaluator.known:
+            return False
+        if pb not in self.round:
+            self.round.append(pb)
+        return True
 
     def _ask(self) -> None:
         """H's planner on the round's beliefs at once: its waiting leaves' and those of the

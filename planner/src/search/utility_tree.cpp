@@ -242,15 +242,14 @@ void UtilityTree::speculate(int n) {
     }
 }
 
-// mcts.py's _gather: a belief's projection into the round's batch, unless answered or there
-void UtilityTree::gather(int belief) {
-    if (beliefs_.count(belief) == 0) return;
+// mcts.py's _gather: whether the planner has to be asked about the belief's projection
+// for this search; then it is in the round's batch
+bool UtilityTree::gather(int belief) {
+    if (beliefs_.count(belief) == 0) return false;
     int proj = projected(belief);
-    if (!answers_.count(proj) && std::find(round_.begin(), round_.end(), proj) == round_.end()) round_.push_back(proj);
-}
-
-bool UtilityTree::answered(int n) {
-    return beliefs_.count(nodes_[n].belief) == 0 || answers_.count(projected(nodes_[n].belief)) > 0;
+    if (answers_.count(proj)) return false;
+    if (std::find(round_.begin(), round_.end(), proj) == round_.end()) round_.push_back(proj);
+    return true;
 }
 
 bool UtilityTree::ask_round(const Ask& ask) {
@@ -452,10 +451,9 @@ int UtilityTree::run(int root_state, int root_belief, const Ask& ask, const Stop
             int c = expand(n);
             if (c < 0) {
                 mark_exhausted(n);
-            } else if (answered(c)) {
+            } else if (!gather(nodes_[c].belief)) {  // answered already: no need to wait
                 if (!evaluate_leaf(c, ask)) return -1;
             } else {
-                gather(nodes_[c].belief);
                 waiting.push_back(c);
                 pend(c, 1);
             }

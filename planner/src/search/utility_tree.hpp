@@ -193,9 +193,8 @@ private:
     double side_goal_h(int state);
     int expand(int n);
     void speculate(int n);
-    void gather(int belief);
+    bool gather(int belief);
     bool ask_round(const Ask& ask);
-    bool answered(int n);
     bool evaluate_leaf(int c, const Ask& ask);
     int select(int it);  // -1: only the round's waiting leaves are left
     void pend(int n, int d);
